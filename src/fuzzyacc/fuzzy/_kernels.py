@@ -1,0 +1,406 @@
+"""Compiled kernels: exact defuzzification of piecewise-linear sets and the fast path.
+
+Exact method. The output universe is cut at every vertex of every output term, so that on
+each interval every term is one straight line ``a·x + b``. An activated term is then
+``min(h, a·x + b)`` (minimum implication) or ``h·(a·x + b)`` (product implication), and the
+aggregated set (maximum or sum) is piecewise linear with kinks only where a clipped line
+meets its level or where two pieces cross. All those points are found in closed form, so
+the aggregated set is known exactly as a polyline, and its centroid, bisector and maxima
+follow from formulas on straight segments: no sampling of the universe.
+"""
+
+from __future__ import annotations
+
+import math
+import types
+
+import numba as nb
+import numpy as np
+
+# codes shared with engine.py
+CENTROID, BISECTOR, MOM, SOM, LOM, WAVG, WSUM = range(7)
+IMPL_MIN, IMPL_PROD = 0, 1
+AGG_MAX, AGG_SUM = 0, 1
+AND_MIN, AND_PROD, OR_MAX, OR_PROBOR = range(4)
+H_NOT, H_VERY, H_SOMEWHAT, H_EXTREMELY, H_SELDOM, H_ANY = range(6)
+
+_jit = nb.njit(cache=True, nogil=True, error_model="numpy")
+
+
+@_jit
+def _insertion_sort(v, n):
+    for i in range(1, n):
+        key = v[i]
+        j = i - 1
+        while j >= 0 and v[j] > key:
+            v[j + 1] = v[j]
+            j -= 1
+        v[j + 1] = key
+
+
+@_jit
+def _add_root(cand, nc, a1, b1, a2, b2, lo, hi):
+    """Append the crossing of lines (a1, b1) and (a2, b2) if it lies inside (lo, hi)."""
+    da = a1 - a2
+    if da != 0.0:
+        x = (b2 - b1) / da
+        if lo < x < hi:
+            cand[nc] = x
+            nc += 1
+    return nc
+
+
+@_jit
+def _piece(x, h, a, b, impl):
+    y = a * x + b
+    if impl == IMPL_MIN:
+        return min(h, y)
+    return h * y
+
+
+@_jit
+def envelope(lev, trm, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef):
+    """Write the aggregated set of ``m`` activated pieces as a polyline into ``ex, ef``.
+
+    ``lev[i]`` is the activation degree of piece i and ``trm[i]`` its term; with maximum
+    aggregation the pieces are the terms themselves (``lev[t]`` for term t) and only the
+    terms active on an interval (``aidx[j, :an[j]]``) are visited. Returns the number of
+    points; consecutive points are joined by straight segments (zero width at a
+    vertical edge).
+    """
+    n = 0
+    for j in range(nbp - 1):
+        lo = bp[j]
+        hi = bp[j + 1]
+        k = 0
+        if agg == AGG_MAX:
+            for q in range(an[j]):
+                t = aidx[j, q]
+                if lev[t] > 0.0:
+                    ph[k] = lev[t]
+                    pa[k] = la[j, t]
+                    pb[k] = lb[j, t]
+                    k += 1
+        else:
+            for i in range(m):
+                t = trm[i]
+                if lev[i] > 0.0 and act[j, t]:
+                    ph[k] = lev[i]
+                    pa[k] = la[j, t]
+                    pb[k] = lb[j, t]
+                    k += 1
+        if k == 0:
+            ex[n] = lo
+            ef[n] = 0.0
+            ex[n + 1] = hi
+            ef[n + 1] = 0.0
+            n += 2
+            continue
+        cand[0] = lo
+        cand[1] = hi
+        nc = 2
+        for i in range(k):
+            if impl == IMPL_MIN:
+                nc = _add_root(cand, nc, pa[i], pb[i], 0.0, ph[i], lo, hi)
+        if agg == AGG_MAX:
+            for i in range(k):
+                if impl == IMPL_MIN:
+                    ai1, bi1, ai2, bi2 = pa[i], pb[i], 0.0, ph[i]
+                else:
+                    ai1, bi1, ai2, bi2 = ph[i] * pa[i], ph[i] * pb[i], ph[i] * pa[i], ph[i] * pb[i]
+                for q in range(i + 1, k):
+                    if impl == IMPL_MIN:
+                        aq1, bq1, aq2, bq2 = pa[q], pb[q], 0.0, ph[q]
+                    else:
+                        aq1, bq1 = ph[q] * pa[q], ph[q] * pb[q]
+                        aq2, bq2 = aq1, bq1
+                    nc = _add_root(cand, nc, ai1, bi1, aq1, bq1, lo, hi)
+                    if impl == IMPL_MIN:
+                        nc = _add_root(cand, nc, ai1, bi1, aq2, bq2, lo, hi)
+                        nc = _add_root(cand, nc, ai2, bi2, aq1, bq1, lo, hi)
+        _insertion_sort(cand, nc)
+        for c in range(nc):
+            x = cand[c]
+            if c > 0 and x == cand[c - 1]:
+                continue
+            f = 0.0
+            for i in range(k):
+                g = _piece(x, ph[i], pa[i], pb[i], impl)
+                if agg == AGG_MAX:
+                    if g > f:
+                        f = g
+                else:
+                    f += g
+            ex[n] = x
+            ef[n] = f
+            n += 1
+    return n
+
+
+@_jit
+def polyline_defuzzify(ex, ef, n, method):
+    """Centroid, bisector or mean/smallest/largest of maximum of a polyline, exactly."""
+    if method == CENTROID or method == BISECTOR:
+        area = 0.0
+        moment = 0.0
+        for i in range(n - 1):
+            dx = ex[i + 1] - ex[i]
+            area += 0.5 * dx * (ef[i] + ef[i + 1])
+            moment += dx * (ef[i] * (2 * ex[i] + ex[i + 1]) + ef[i + 1] * (ex[i] + 2 * ex[i + 1]))
+        if not area > 0.0:
+            return np.nan
+        if method == CENTROID:
+            return moment / 6.0 / area
+        need = 0.5 * area
+        for i in range(n - 1):
+            dx = ex[i + 1] - ex[i]
+            seg = 0.5 * dx * (ef[i] + ef[i + 1])
+            if seg >= need and seg > 0.0:
+                f0 = ef[i]
+                s = (ef[i + 1] - f0) / dx
+                if abs(s) * need < 1e-14 * max(f0 * f0, 1e-300):
+                    u = need / f0
+                else:
+                    u = (-f0 + math.sqrt(max(f0 * f0 + 2.0 * s * need, 0.0))) / s
+                return ex[i] + min(max(u, 0.0), dx)
+            need -= seg
+        return ex[n - 1]
+    fmax = 0.0
+    for i in range(n):
+        if ef[i] > fmax:
+            fmax = ef[i]
+    if not fmax > 0.0:
+        return np.nan
+    tol = fmax * 1e-12
+    first = np.nan
+    last = np.nan
+    for i in range(n):
+        if ef[i] >= fmax - tol:
+            if first != first:
+                first = ex[i]
+            last = ex[i]
+    if method == SOM:
+        return first
+    if method == LOM:
+        return last
+    length = 0.0
+    acc = 0.0
+    for i in range(n - 1):
+        if ef[i] >= fmax - tol and ef[i + 1] >= fmax - tol:
+            dx = ex[i + 1] - ex[i]
+            length += dx
+            acc += dx * 0.5 * (ex[i] + ex[i + 1])
+    if length > 0.0:
+        return acc / length
+    cnt = 0
+    acc = 0.0
+    prev = np.nan
+    for i in range(n):
+        if ef[i] >= fmax - tol and ex[i] != prev:
+            acc += ex[i]
+            cnt += 1
+            prev = ex[i]
+    return acc / cnt
+
+
+def _pl_defuzzify_batch(levels, trm, bp, la, lb, act, aidx, an, impl, agg, method, cmax):
+    """Exact defuzzification of a batch: ``levels`` (B, M) activation degrees."""
+    nb_ = levels.shape[0]
+    m = levels.shape[1]
+    out = np.empty(nb_)
+    nbp = bp.shape[0]
+    cand = np.empty(cmax)
+    ph = np.empty(m)
+    pa = np.empty(m)
+    pb = np.empty(m)
+    ex = np.empty(cmax * (nbp - 1))
+    ef = np.empty(cmax * (nbp - 1))
+    for b in range(nb_):
+        n = envelope(
+            levels[b], trm, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef
+        )
+        out[b] = polyline_defuzzify(ex, ef, n, method)
+    return out
+
+
+pl_defuzzify_batch = _jit(_pl_defuzzify_batch)
+
+
+@_jit
+def pl_membership(x, xs, ys, n, left, right):
+    """Value of a piecewise-linear term at ``x``; the upper value at a vertical edge."""
+    if x < xs[0]:
+        return left
+    if x > xs[n - 1]:
+        return right
+    best = 0.0
+    if n == 1:
+        return ys[0]
+    for k in range(n - 1):
+        x0 = xs[k]
+        x1 = xs[k + 1]
+        if x0 <= x <= x1:
+            if x1 > x0:
+                v = ys[k] + (ys[k + 1] - ys[k]) * (x - x0) / (x1 - x0)
+            else:
+                v = max(ys[k], ys[k + 1])
+            if v > best:
+                best = v
+    return best
+
+
+@_jit
+def apply_hedge(y, code):
+    if code == H_NOT:
+        return 1.0 - y
+    if code == H_VERY:
+        return y * y
+    if code == H_SOMEWHAT:
+        return math.sqrt(y)
+    if code == H_EXTREMELY:
+        return 2 * y * y if y <= 0.5 else 1 - 2 * (1 - y) * (1 - y)
+    if code == H_SELDOM:
+        return math.sqrt(0.5 * y) if y <= 0.5 else 1 - math.sqrt(0.5 * (1 - y))
+    if code == H_ANY:
+        return 1.0
+    return y
+
+
+@_jit
+def _hedged(y, hedges, r, p):
+    if hedges[r, p, 0] < 0:  # hedges are packed from the front: none here
+        return y
+    for q in range(hedges.shape[2] - 1, -1, -1):
+        c = hedges[r, p, q]
+        if c >= 0:
+            y = apply_hedge(y, c)
+    return y
+
+
+def _fast_eval(
+    x, clamp, in_lo, in_hi,
+    it_var, it_x, it_y, it_n, it_left, it_right,
+    r_term, r_hedge, r_conn, r_weight, r_sparse,
+    cr_start, c_out, c_term, c_hedge,
+    o_kind, o_impl, o_agg, o_method, o_nterms,
+    bp, nbp, la, lb, act, aidx, an, ts_coef, cmax, nchunks, out,
+):  # fmt: skip
+    """Whole-engine evaluation for flat rule bases with piecewise-linear inputs.
+
+    Sparse rules (AND rules whose first proposition has no hedge, and whose consequents
+    have none) are skipped as soon as a factor is zero: they cannot contribute. All other
+    rules contribute whatever their degree, as in fuzzylite.
+    """
+    nb_ = x.shape[0]
+    n_in = x.shape[1]
+    n_it = it_var.shape[0]
+    n_rules = r_term.shape[0]
+    n_props = r_term.shape[1]
+    n_cons = c_out.shape[0]
+    n_out = o_kind.shape[0]
+    tmax = la.shape[2]
+    chunk = (nb_ + nchunks - 1) // nchunks
+    for ch in nb.prange(nchunks):
+        mu = np.empty(n_it)
+        xv = np.empty(n_in)
+        fired = np.empty(n_rules, dtype=np.int64)
+        fdeg = np.empty(n_rules)
+        lev = np.empty((n_out, n_cons + tmax))
+        trm = np.empty((n_out, n_cons + tmax), dtype=np.int64)
+        cnt = np.empty(n_out, dtype=np.int64)
+        cand = np.empty(cmax)
+        ph = np.empty(n_cons + tmax)
+        pa = np.empty(n_cons + tmax)
+        pb = np.empty(n_cons + tmax)
+        ex = np.empty(cmax * bp.shape[1])
+        ef = np.empty(cmax * bp.shape[1])
+        for b in range(ch * chunk, min(nb_, (ch + 1) * chunk)):
+            for v in range(n_in):
+                xi = x[b, v]
+                if clamp[v]:
+                    xi = min(max(xi, in_lo[v]), in_hi[v])
+                xv[v] = xi
+            for g in range(n_it):
+                mu[g] = pl_membership(
+                    xv[it_var[g]], it_x[g], it_y[g], it_n[g], it_left[g], it_right[g]
+                )
+            nf = 0
+            for r in range(n_rules):
+                sparse = r_sparse[r]
+                if sparse and mu[r_term[r, 0]] == 0.0:
+                    continue
+                conn = r_conn[r]
+                d = -1.0
+                for p in range(n_props):
+                    g = r_term[r, p]
+                    if g == -1:
+                        continue
+                    y = 1.0 if g == -2 else mu[g]
+                    y = _hedged(y, r_hedge, r, p)
+                    if d < 0.0:
+                        d = y
+                    elif conn == AND_MIN:
+                        d = min(d, y)
+                    elif conn == AND_PROD:
+                        d = d * y
+                    elif conn == OR_MAX:
+                        d = max(d, y)
+                    else:
+                        d = d + y - d * y
+                    if d == 0.0 and sparse:
+                        break
+                if sparse and d == 0.0:
+                    continue
+                fired[nf] = r
+                fdeg[nf] = r_weight[r] * d
+                nf += 1
+            for o in range(n_out):
+                cnt[o] = o_nterms[o] if (o_kind[o] == 1 or o_agg[o] == AGG_MAX) else 0
+                for t in range(o_nterms[o]):
+                    lev[o, t] = 0.0
+                    trm[o, t] = t
+            for i in range(nf):
+                r = fired[i]
+                for c in range(cr_start[r], cr_start[r + 1]):
+                    o = c_out[c]
+                    t = c_term[c]
+                    y = _hedged(fdeg[i], c_hedge, c, 0)
+                    if o_agg[o] == AGG_MAX:
+                        if y > lev[o, t]:
+                            lev[o, t] = y
+                    elif o_kind[o] == 1:
+                        lev[o, t] += y
+                    else:
+                        lev[o, cnt[o]] = y
+                        trm[o, cnt[o]] = t
+                        cnt[o] += 1
+            for o in range(n_out):
+                if o_kind[o] == 0:
+                    n = envelope(
+                        lev[o], trm[o], cnt[o], bp[o], nbp[o], la[o], lb[o], act[o], aidx[o],
+                        an[o], o_impl[o], o_agg[o], cand, ph, pa, pb, ex, ef,
+                    )  # fmt: skip
+                    out[b, o] = polyline_defuzzify(ex, ef, n, o_method[o])
+                    continue
+                num = 0.0
+                den = 0.0
+                for t in range(o_nterms[o]):
+                    z = ts_coef[o, t, n_in]
+                    for v in range(n_in):
+                        z += ts_coef[o, t, v] * xv[v]
+                    num += lev[o, t] * z
+                    den += lev[o, t]
+                out[b, o] = num / den if o_method[o] == WAVG else num
+
+
+def _renamed(func, name):
+    """A copy of ``func`` under another name, so numba caches the two builds apart."""
+    clone = types.FunctionType(func.__code__, func.__globals__, name, func.__defaults__)
+    clone.__qualname__ = name
+    return clone
+
+
+fast_eval_serial = _jit(_fast_eval)
+fast_eval_parallel = nb.njit(cache=True, nogil=True, parallel=True, error_model="numpy")(
+    _renamed(_fast_eval, "_fast_eval_parallel")
+)

@@ -1,0 +1,212 @@
+"""Flatten an engine into arrays for the compiled fast path.
+
+An engine qualifies when every input term is piecewise linear, every rule is flat (one
+kind of connective), the norms are min/product (AND) and max/probabilistic sum (OR), and
+every output is either exact-defuzzified Mamdani or Takagi-Sugeno. Otherwise
+:func:`build_plan` returns ``None`` and the engine runs on its numpy path.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numba
+import numpy as np
+
+from . import _kernels as K
+from . import defuzz
+from .terms import Constant
+
+if TYPE_CHECKING:
+    from .engine import Engine
+
+_AND = {"Minimum": K.AND_MIN, "AlgebraicProduct": K.AND_PROD}
+_OR = {"Maximum": K.OR_MAX, "AlgebraicSum": K.OR_PROBOR}
+_HEDGE = {"not": K.H_NOT, "very": K.H_VERY, "somewhat": K.H_SOMEWHAT,
+          "extremely": K.H_EXTREMELY, "seldom": K.H_SELDOM, "any": K.H_ANY}  # fmt: skip
+_PARALLEL_FROM = 4096  # batch size from which the multi-threaded kernel pays
+
+
+class Plan:
+    """The engine as arrays; ``run(x)`` evaluates a batch ``(B, n_inputs)``."""
+
+    def __init__(self, args: dict, n_out: int, cmax: int):
+        self.args = args
+        self.n_out = n_out
+        self.cmax = cmax
+        self._argv = tuple(args.values())
+
+    def run(self, x: np.ndarray) -> np.ndarray:
+        x = np.ascontiguousarray(x, dtype=np.float64)
+        out = np.empty((x.shape[0], self.n_out))
+        if x.shape[0] >= _PARALLEL_FROM:
+            nchunks = min(x.shape[0], 8 * numba.get_num_threads())
+            K.fast_eval_parallel(x, *self._argv, self.cmax, nchunks, out)
+        else:
+            K.fast_eval_serial(x, *self._argv, self.cmax, 1, out)
+        return out
+
+
+def _rule_connective(rule, block):
+    ops = rule.connectives()
+    if len(ops) > 1:
+        return None
+    if ops == {"or"}:
+        return _OR.get(block.disjunction)
+    return _AND.get(block.conjunction, K.AND_MIN if not ops else None)
+
+
+def build_plan(engine: Engine) -> Plan | None:
+    """Arrays for the compiled kernel, or ``None`` when the engine does not qualify."""
+    if not all(v.enabled for v in engine.inputs + engine.outputs):
+        return None
+    # input terms
+    it_var, it_vert, index = [], [], {}
+    for v, var in enumerate(engine.inputs):
+        for name, term in var.terms.items():
+            vert = term.vertices()
+            if vert is None:
+                return None
+            index[(var.name, name)] = len(it_var)
+            it_var.append(v)
+            it_vert.append(vert)
+    # rules
+    rules = [(r, b) for b in engine.blocks if b.enabled for r in b.rules]
+    if not rules or any(b.threshold > 0 for _, b in rules):
+        return None
+    n_props = max(len(r.propositions()) for r, _ in rules)
+    n_hedges = max([len(p.hedges) for r, _ in rules for p in r.propositions() + list(r.consequents)]
+                   + [1])  # fmt: skip
+    r_term = np.full((len(rules), n_props), -1, dtype=np.int64)
+    r_hedge = np.full((len(rules), n_props, n_hedges), -1, dtype=np.int64)
+    r_conn = np.zeros(len(rules), dtype=np.int64)
+    r_weight = np.array([r.weight for r, _ in rules])
+    cons = []
+    outs = {o.name: k for k, o in enumerate(engine.outputs)}
+    for i, (rule, block) in enumerate(rules):
+        conn = _rule_connective(rule, block)
+        if conn is None:
+            return None
+        r_conn[i] = conn
+        for p, prop in enumerate(rule.propositions()):
+            r_term[i, p] = -2 if not prop.term else index[(prop.variable, prop.term)]
+            hedges = prop.hedges[:-1] if not prop.term else prop.hedges
+            for q, h in enumerate(hedges):
+                r_hedge[i, p, q] = _HEDGE[h]
+        for c in rule.consequents:
+            out = engine.outputs[outs[c.variable]]
+            if not out.is_weighted and block.implication not in defuzz.EXACT_IMPLICATIONS:
+                return None
+            cons.append((i, outs[c.variable], list(out.terms).index(c.term), c.hedges, block))
+    # consequents grouped by rule: cr_start[r]:cr_start[r+1]
+    cr_start = np.searchsorted([c[0] for c in cons], np.arange(len(rules) + 1))
+    c_hedge = np.full((len(cons), 1, n_hedges), -1, dtype=np.int64)
+    for c, (*_, hedges, _b) in enumerate(cons):
+        for q, h in enumerate(hedges):
+            c_hedge[c, 0, q] = _HEDGE[h]
+    r_sparse = np.array(
+        [
+            r_conn[i] in (K.AND_MIN, K.AND_PROD)
+            and r_term[i, 0] >= 0
+            and not rule.propositions()[0].hedges
+            and not any(c.hedges for c in rule.consequents)
+            for i, (rule, _b) in enumerate(rules)
+        ],
+        dtype=np.bool_,
+    )
+    # outputs
+    n_in = len(engine.inputs)
+    n_out = len(engine.outputs)
+    tmax = max(len(o.terms) for o in engine.outputs)
+    geos = []
+    for o in engine.outputs:
+        if o.is_weighted:
+            if o.aggregation not in (None, "UnboundedSum", "Maximum"):
+                return None
+            geos.append(None)
+        elif o.resolution is not None or not engine._exact_ok(o):
+            return None
+        else:
+            geos.append(engine._geometry[o.name])
+    pmax = max([len(g.bp) for g in geos if g is not None] + [2])
+    bp = np.zeros((n_out, pmax))
+    nbp = np.zeros(n_out, dtype=np.int64)
+    la = np.zeros((n_out, pmax - 1, tmax))
+    lb = np.zeros((n_out, pmax - 1, tmax))
+    act = np.zeros((n_out, pmax - 1, tmax), dtype=np.bool_)
+    aidx = np.zeros((n_out, pmax - 1, tmax), dtype=np.int64)
+    an = np.zeros((n_out, pmax - 1), dtype=np.int64)
+    ts_coef = np.zeros((n_out, tmax, n_in + 1))
+    o_impl = np.zeros(n_out, dtype=np.int64)
+    o_agg = np.zeros(n_out, dtype=np.int64)
+    cmax = 2
+    for k, (o, g) in enumerate(zip(engine.outputs, geos)):
+        if g is None:
+            o_agg[k] = K.AGG_MAX if o.aggregation == "Maximum" else K.AGG_SUM
+            for t, term in enumerate(o.terms.values()):
+                if isinstance(term, Constant):
+                    ts_coef[k, t, n_in] = term.params[0]
+                else:
+                    p = term.params
+                    if len(p) not in (n_in, n_in + 1):
+                        return None
+                    ts_coef[k, t, :n_in] = p[:n_in]
+                    ts_coef[k, t, n_in] = p[n_in] if len(p) > n_in else 0.0
+            continue
+        n = len(g.bp)
+        bp[k, :n] = g.bp
+        nbp[k] = n
+        t = g.la.shape[1]
+        la[k, : n - 1, :t] = g.la
+        lb[k, : n - 1, :t] = g.lb
+        act[k, : n - 1, :t] = g.act
+        aidx[k, : n - 1, :t] = g.aidx
+        an[k, : n - 1] = g.an
+        o_agg[k] = defuzz.EXACT_AGGREGATIONS[o.aggregation]
+        impls = {b.implication for (_, oo, _, _, b) in cons if oo == k}
+        o_impl[k] = defuzz.EXACT_IMPLICATIONS[impls.pop()] if impls else K.IMPL_MIN
+        pieces = t if o_agg[k] == K.AGG_MAX else sum(1 for c in cons if c[1] == k)
+        cmax = max(cmax, g.cmax(pieces, o_agg[k]))
+    if not it_vert:
+        return None
+    vmax = max(len(v[0]) for v in it_vert)
+    it_x = np.zeros((len(it_vert), vmax))
+    it_y = np.zeros((len(it_vert), vmax))
+    for g, (xs, ys, _, _) in enumerate(it_vert):
+        it_x[g, : len(xs)] = xs
+        it_y[g, : len(ys)] = ys
+    args = dict(
+        clamp=np.array([v.clamp for v in engine.inputs], dtype=np.bool_),
+        in_lo=np.array([v.range[0] for v in engine.inputs]),
+        in_hi=np.array([v.range[1] for v in engine.inputs]),
+        it_var=np.array(it_var, dtype=np.int64),
+        it_x=it_x,
+        it_y=it_y,
+        it_n=np.array([len(v[0]) for v in it_vert], dtype=np.int64),
+        it_left=np.array([float(v[2]) for v in it_vert]),
+        it_right=np.array([float(v[3]) for v in it_vert]),
+        r_term=r_term,
+        r_hedge=r_hedge,
+        r_conn=r_conn,
+        r_weight=r_weight,
+        r_sparse=r_sparse,
+        cr_start=np.asarray(cr_start, dtype=np.int64),
+        c_out=np.array([c[1] for c in cons], dtype=np.int64),
+        c_term=np.array([c[2] for c in cons], dtype=np.int64),
+        c_hedge=c_hedge,
+        o_kind=np.array([1 if o.is_weighted else 0 for o in engine.outputs], dtype=np.int64),
+        o_impl=o_impl,
+        o_agg=o_agg,
+        o_method=np.array([defuzz.METHOD_CODES[o.defuzzifier] for o in engine.outputs],
+                          dtype=np.int64),  # fmt: skip
+        o_nterms=np.array([len(o.terms) for o in engine.outputs], dtype=np.int64),
+        bp=bp,
+        nbp=nbp,
+        la=la,
+        lb=lb,
+        act=act,
+        aidx=aidx,
+        an=an,
+        ts_coef=ts_coef,
+    )
+    return Plan(args, n_out, cmax)

@@ -1,0 +1,279 @@
+"""The fuzzy inference engine: Mamdani and Takagi-Sugeno, batch first.
+
+>>> out = engine.evaluate({"E2": e2, "Vr": vr})      # dict of arrays, any common shape
+>>> y = engine(np.column_stack([e2, vr]))             # (..., n_inputs) -> (..., n_outputs)
+
+Evaluation follows fuzzylite's semantics (General activation): a rule's degree is its
+weight times its antecedent; each consequent activates its term with that degree (after
+the consequent's hedges); an output aggregates its activated terms and defuzzifies. Rule
+bases of flat rules (one connective each) over piecewise-linear inputs run in one compiled
+kernel; anything else runs on the general numpy path, which gives the same numbers.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from . import defuzz
+from ._plan import Plan, build_plan
+from .errors import FuzzyError
+from .hedges import HEDGES
+from .norms import SNORMS, TNORMS
+from .rules import Connective, Proposition
+from .terms import Term
+from .variables import InputVariable, OutputVariable, RuleBlock, _Activation
+
+
+class Engine:
+    """A fuzzy inference system.
+
+    Parameters
+    ----------
+    inputs, outputs : sequences of :class:`InputVariable`, :class:`OutputVariable`
+    blocks : sequence of :class:`RuleBlock`
+    name, description : str
+    """
+
+    def __init__(self, inputs: Sequence[InputVariable], outputs: Sequence[OutputVariable],
+                 blocks: Sequence[RuleBlock], name: str = "engine", description: str = ""):  # fmt: skip
+        self.name = name
+        self.description = description
+        self.inputs = list(inputs)
+        self.outputs = list(outputs)
+        self.blocks = list(blocks)
+        self._check()
+        self._geometry: dict[str, defuzz.PLGeometry] = {}
+        for out in self.outputs:
+            vertices = [t.vertices() for t in out.terms.values()]
+            if not out.is_weighted and all(v is not None for v in vertices):
+                self._geometry[out.name] = defuzz.PLGeometry(vertices, *out.range)
+        self.plan: Plan | None = build_plan(self)
+        self._previous = {o.name: math.nan for o in self.outputs}
+
+    # -- validation -------------------------------------------------------------------
+    def _check(self) -> None:
+        names = [v.name for v in self.inputs + self.outputs]
+        dup = {n for n in names if names.count(n) > 1}
+        if dup:
+            raise FuzzyError(f"engine '{self.name}': duplicate variable names {sorted(dup)}")
+        if not self.inputs or not self.outputs:
+            raise FuzzyError(f"engine '{self.name}' needs at least one input and one output")
+        ins = {v.name: v for v in self.inputs}
+        outs = {v.name: v for v in self.outputs}
+        for block in self.blocks:
+            for rule in block.rules:
+                for p in rule.propositions():
+                    if p.variable in outs:
+                        raise FuzzyError(
+                            f"rule '{rule.text()}': output '{p.variable}' in an antecedent "
+                            "(chained engines) is not supported"
+                        )
+                    self._check_prop(rule, p, ins, "input")
+                for p in rule.consequents:
+                    self._check_prop(rule, p, outs, "output")
+                    if not outs[p.variable].is_weighted and block.implication is None:
+                        raise FuzzyError(
+                            f"rule block '{block.name}' needs an implication for "
+                            f"Mamdani output '{p.variable}'"
+                        )
+
+    @staticmethod
+    def _check_prop(rule, p: Proposition, variables, kind: str) -> None:
+        if p.variable not in variables:
+            raise FuzzyError(f"rule '{rule.text()}': no {kind} variable '{p.variable}'")
+        if p.term and p.term not in variables[p.variable].terms:
+            raise FuzzyError(
+                f"rule '{rule.text()}': {kind} '{p.variable}' has no term '{p.term}' "
+                f"(terms: {', '.join(variables[p.variable].terms)})"
+            )
+
+    # -- public helpers ---------------------------------------------------------------
+    @property
+    def input_names(self) -> list[str]:
+        return [v.name for v in self.inputs]
+
+    @property
+    def output_names(self) -> list[str]:
+        return [v.name for v in self.outputs]
+
+    @property
+    def rules(self):
+        return [r for b in self.blocks for r in b.rules]
+
+    def is_exact(self, output: str) -> bool:
+        """Whether ``output`` is defuzzified exactly (no sampling of its universe)."""
+        out = self._output(output)
+        return out.is_weighted or (out.resolution is None and self._exact_ok(out))
+
+    def _output(self, name: str) -> OutputVariable:
+        for o in self.outputs:
+            if o.name == name:
+                return o
+        raise FuzzyError(f"engine '{self.name}' has no output '{name}'")
+
+    def reset(self) -> None:
+        """Forget the previous outputs kept for ``lock_previous``."""
+        self._previous = {o.name: math.nan for o in self.outputs}
+
+    # -- evaluation -------------------------------------------------------------------
+    def __call__(self, x):
+        """Evaluate on an array ``(..., n_inputs)``; returns ``(..., n_outputs)``."""
+        x = np.asarray(x, dtype=float)
+        if x.ndim == 0 or x.shape[-1] != len(self.inputs):
+            raise FuzzyError(
+                f"engine '{self.name}': expected inputs with last axis {len(self.inputs)} "
+                f"({', '.join(self.input_names)}), got shape {x.shape}"
+            )
+        flat = x.reshape(-1, len(self.inputs))
+        return self._evaluate_flat(flat).reshape(*x.shape[:-1], len(self.outputs))
+
+    def evaluate(self, inputs: Mapping[str, object]) -> dict[str, np.ndarray]:
+        """Evaluate on named inputs (arrays broadcast together); returns named outputs."""
+        missing = [n for n in self.input_names if n not in inputs]
+        extra = [n for n in inputs if n not in self.input_names]
+        if missing or extra:
+            raise FuzzyError(
+                f"engine '{self.name}': inputs {self.input_names} expected"
+                + (f"; missing {missing}" if missing else "")
+                + (f"; unknown {extra}" if extra else "")
+            )
+        arrays = np.broadcast_arrays(*(np.asarray(inputs[n], dtype=float) for n in self.input_names))
+        shape = arrays[0].shape
+        flat = np.stack([a.reshape(-1) for a in arrays], axis=1)
+        y = self._evaluate_flat(flat)
+        return {o.name: y[:, k].reshape(shape) for k, o in enumerate(self.outputs)}
+
+    def _evaluate_flat(self, x: np.ndarray) -> np.ndarray:
+        bad = ~np.isfinite(x)
+        if bad.any():
+            col = int(np.nonzero(bad.any(axis=0))[0][0])
+            raise FuzzyError(
+                f"engine '{self.name}': input '{self.inputs[col].name}' has NaN or infinite values"
+            )
+        if self.plan is not None:
+            y = self.plan.run(x)
+        else:
+            y = self._evaluate_numpy(x)
+        return self._finish(y)
+
+    def _finish(self, y: np.ndarray) -> np.ndarray:
+        """Apply lock_previous, default and lock_range, in fuzzylite's order."""
+        for k, out in enumerate(self.outputs):
+            col = y[:, k]
+            if out.lock_previous:
+                prev = self._previous[out.name]
+                for i in range(col.size):  # sequential by nature: each row sees the last
+                    if math.isnan(col[i]):
+                        col[i] = prev
+                    else:
+                        prev = col[i]
+            if not math.isnan(out.default):
+                col[np.isnan(col)] = out.default
+            if out.lock_range:
+                np.clip(col, *out.range, out=col)
+            if col.size:
+                self._previous[out.name] = float(col[-1])
+        return y
+
+    # -- general numpy path -----------------------------------------------------------
+    def _evaluate_numpy(self, x: np.ndarray) -> np.ndarray:
+        batch = x.shape[0]
+        values = {}
+        for k, var in enumerate(self.inputs):
+            v = x[:, k]
+            values[var.name] = np.clip(v, *var.range) if var.clamp else v
+        cache: dict[tuple[str, str], np.ndarray] = {}
+        acts: dict[str, list[_Activation]] = {o.name: [] for o in self.outputs}
+        for block in self.blocks:
+            if not block.enabled:
+                continue
+            for rule in block.rules:
+                d = rule.weight * self._antecedent(rule.antecedent, block, values, cache)
+                if block.threshold > 0:
+                    d = np.where(d > block.threshold, d, 0.0)
+                for c in rule.consequents:
+                    acts[c.variable].append(
+                        _Activation(c.term, _hedge(d, c.hedges), block.implication)
+                    )
+        xin = np.column_stack([values[n] for n in self.input_names])
+        y = np.empty((batch, len(self.outputs)))
+        for k, out in enumerate(self.outputs):
+            y[:, k] = self._defuzzify(out, acts[out.name], xin, batch)
+        return y
+
+    def _antecedent(self, node, block: RuleBlock, values, cache) -> np.ndarray:
+        if isinstance(node, Connective):
+            a = self._antecedent(node.left, block, values, cache)
+            b = self._antecedent(node.right, block, values, cache)
+            op = TNORMS[block.conjunction] if node.op == "and" else SNORMS[block.disjunction]
+            return op(a, b)
+        if node.hedges and node.hedges[-1] == "any":
+            base = np.ones_like(values[node.variable])
+            return _hedge(base, node.hedges[:-1])
+        key = (node.variable, node.term)
+        if key not in cache:
+            term: Term = self._input(node.variable).terms[node.term]
+            cache[key] = term.membership(values[node.variable])
+        return _hedge(cache[key], node.hedges)
+
+    def _input(self, name: str) -> InputVariable:
+        return next(v for v in self.inputs if v.name == name)
+
+    def _exact_ok(self, out: OutputVariable) -> bool:
+        impls = {b.implication for b in self.blocks for r in b.rules
+                 if any(c.variable == out.name for c in r.consequents)}  # fmt: skip
+        return (
+            out.name in self._geometry
+            and out.aggregation in defuzz.EXACT_AGGREGATIONS
+            and len(impls) <= 1
+            and impls <= set(defuzz.EXACT_IMPLICATIONS)
+        )
+
+    def _defuzzify(self, out: OutputVariable, acts, xin, batch) -> np.ndarray:
+        if not acts:
+            return np.full(batch, np.nan)
+        if out.is_weighted:
+            return _weighted(out, acts, xin, batch)
+        if out.resolution is None and self._exact_ok(out):
+            names = list(out.terms)
+            levels = np.column_stack([np.broadcast_to(a.degree, (batch,)) for a in acts])
+            index = np.array([names.index(a.term) for a in acts])
+            return defuzz.exact(
+                levels, index, self._geometry[out.name], acts[0].implication,
+                out.aggregation, out.defuzzifier,
+            )  # fmt: skip
+        resolution = out.resolution or defuzz.NUMERIC_RESOLUTION
+        return defuzz.grid(
+            acts, out.terms, *out.range, out.aggregation, out.defuzzifier, resolution, batch
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"Engine({self.name!r}, inputs={self.input_names}, outputs={self.output_names}, "
+            f"rules={len(self.rules)}, compiled={self.plan is not None})"
+        )
+
+
+def _hedge(y: np.ndarray, hedges: tuple[str, ...]) -> np.ndarray:
+    for h in reversed(hedges):
+        y = HEDGES[h](y)
+    return y
+
+
+def _weighted(out: OutputVariable, acts, xin: np.ndarray, batch: int) -> np.ndarray:
+    """Takagi-Sugeno weighted average or sum; degrees of one term are aggregated first."""
+    agg = SNORMS[out.aggregation or "UnboundedSum"]
+    grouped: dict[str, np.ndarray] = {}
+    for a in acts:
+        d = np.broadcast_to(a.degree, (batch,))
+        grouped[a.term] = agg(grouped[a.term], d) if a.term in grouped else d
+    num = np.zeros(batch)
+    den = np.zeros(batch)
+    for name, w in grouped.items():
+        num = num + w * out.terms[name].value(xin)
+        den = den + w
+    with np.errstate(all="ignore"):
+        return num / den if out.defuzzifier == "wtaver" else num
