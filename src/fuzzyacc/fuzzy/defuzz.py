@@ -31,6 +31,8 @@ METHOD_CODES = {
 }  # fmt: skip
 EXACT_IMPLICATIONS = {"Minimum": K.IMPL_MIN, "AlgebraicProduct": K.IMPL_PROD}
 EXACT_AGGREGATIONS = {"Maximum": K.AGG_MAX, "UnboundedSum": K.AGG_SUM}
+#: Aggregations that are 1-Lipschitz in each argument: the error bound holds for them.
+BOUNDED_AGGREGATIONS = ("Maximum", "AlgebraicSum", "BoundedSum", "EinsteinSum", "UnboundedSum")
 _GRID_CELLS = 4_000_000  # samples x cells per chunk of the midpoint rule
 
 
@@ -115,7 +117,8 @@ def grid(activations, terms: dict, lo: float, hi: float, aggregation: str, metho
         for act in activations:
             deg = np.broadcast_to(act.degree, (batch,))[s:e, None]
             y = snorm(y, TNORMS[act.implication](deg, mu[act.term][None, :]))
-        out[s:e] = _grid_defuzzify(x, y, method)
+        out[s:e] = y.sum(axis=1) * (hi - lo) / resolution if method == "area" else \
+            _grid_defuzzify(x, y, method)
     return out
 
 

@@ -180,7 +180,14 @@ class Engine:
 
     # -- general numpy path -----------------------------------------------------------
     def _evaluate_numpy(self, x: np.ndarray) -> np.ndarray:
-        batch = x.shape[0]
+        acts, xin = self._activations(x)
+        y = np.empty((x.shape[0], len(self.outputs)))
+        for k, out in enumerate(self.outputs):
+            y[:, k] = self._defuzzify(out, acts[out.name], xin, x.shape[0])
+        return y
+
+    def _activations(self, x: np.ndarray):
+        """Activated terms per output, and the (clamped) inputs, for a batch ``x``."""
         values = {}
         for k, var in enumerate(self.inputs):
             v = x[:, k]
@@ -199,10 +206,41 @@ class Engine:
                         _Activation(c.term, _hedge(d, c.hedges), block.implication)
                     )
         xin = np.column_stack([values[n] for n in self.input_names])
-        y = np.empty((batch, len(self.outputs)))
+        return acts, xin
+
+    def centroid_error_bound(self, x) -> np.ndarray:
+        """Bound on the centroid error of each output at inputs ``x`` (..., n_inputs).
+
+        0 where the result is exact (piecewise-linear sets, Takagi-Sugeno); the
+        midpoint-rule bound of :func:`defuzz.centroid_error_bound` for smooth sets; NaN
+        where no bound is stated (other defuzzifiers or norms).
+        """
+        x = np.asarray(x, dtype=float)
+        flat = x.reshape(-1, len(self.inputs))
+        acts, _ = self._activations(flat)
+        bound = np.full((flat.shape[0], len(self.outputs)), np.nan)
         for k, out in enumerate(self.outputs):
-            y[:, k] = self._defuzzify(out, acts[out.name], xin, batch)
-        return y
+            if self.is_exact(out.name):
+                bound[:, k] = 0.0
+                continue
+            impls = {a.implication for a in acts[out.name]}
+            if (out.defuzzifier != "centroid" or not acts[out.name]
+                    or not impls <= set(defuzz.EXACT_IMPLICATIONS)
+                    or out.aggregation not in defuzz.BOUNDED_AGGREGATIONS):  # fmt: skip
+                continue
+            counts = {n: sum(a.term == n for a in acts[out.name]) for n in out.terms}
+            lips = {n: t.lipschitz() for n, t in out.terms.items()}
+            if out.aggregation == "Maximum":
+                lip = max(lips[n] for n in counts if counts[n])
+                peak = max(abs(out.terms[n].height) for n in counts if counts[n])
+            else:
+                lip = sum(counts[n] * lips[n] for n in counts if counts[n])
+                peak = sum(counts[n] * abs(out.terms[n].height) for n in counts)
+            res = out.resolution or defuzz.NUMERIC_RESOLUTION
+            area = defuzz.grid(acts[out.name], out.terms, *out.range, out.aggregation, "area",
+                               res, flat.shape[0])  # fmt: skip
+            bound[:, k] = defuzz.centroid_error_bound(lip, peak, area, *out.range, res)
+        return bound.reshape(*x.shape[:-1], len(self.outputs))
 
     def _antecedent(self, node, block: RuleBlock, values, cache) -> np.ndarray:
         if isinstance(node, Connective):

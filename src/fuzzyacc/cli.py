@@ -1,0 +1,145 @@
+"""Command line: ``fuzzyacc COMMAND ...``.
+
+Errors in what the user supplied (files, values) print one line and exit with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .fuzzy.errors import FuzzyError
+from .fuzzy.io import builtin_engine, load_engine, save_engine
+from .fuzzy.surface import control_surface
+
+
+class UserError(Exception):
+    """A problem with the user's input: reported in one line, exit status 2."""
+
+
+def _engine(spec: str, resolution=None):
+    path = Path(spec)
+    if path.suffix.lower() in (".yaml", ".yml", ".fll", ".fis") or path.exists():
+        return load_engine(path, resolution=resolution)
+    return builtin_engine(spec)
+
+
+def _resolution(text: str | None):
+    if text is None or text in ("exact", "file"):
+        return None if text in (None, "exact") else "file"
+    try:
+        value = int(text)
+    except ValueError:
+        raise UserError(f"--resolution: expected 'exact', 'file' or a whole number, got '{text}'") from None
+    if value < 1:
+        raise UserError(f"--resolution: must be >= 1, got {value}")
+    return value
+
+
+def _write_surface(engine, out_dir: Path, points: int) -> Path:
+    from .report.surface import save_surface
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    surface = control_surface(engine, points=points)
+    target = out_dir / f"surface_{engine.name}.png"
+    tmp = target.with_suffix(".tmp.png")
+    save_surface(surface, tmp, title=f"{engine.name}: control surface")
+    tmp.replace(target)  # never leave a half-written figure
+    return target
+
+
+def _print_grid(engine, points: int = 7) -> None:
+    surface = control_surface(engine, points=points)
+    for name, z in surface.z.items():
+        print(f"\n{name}  (rows {surface.y_name}, columns {surface.x_name})")
+        print("        " + "".join(f"{v:8.2f}" for v in surface.x))
+        for yv, row in zip(surface.y, z):
+            print(f"{yv:8.2f}" + "".join(f"{v:8.3f}" for v in row))
+
+
+def cmd_demo(args) -> None:
+    engine = builtin_engine("fc-paper")
+    print(f"{engine.name}: {engine.description}")
+    print("Gain surface at the term peaks (normalised units, exact centroid):")
+    _print_grid(engine)
+    path = _write_surface(engine, Path(args.out), args.points)
+    print(f"\nwrote {path}")
+
+
+def cmd_surface(args) -> None:
+    engine = _engine(args.engine, _resolution(args.resolution))
+    _print_grid(engine, args.grid)
+    if args.out:
+        print(f"\nwrote {_write_surface(engine, Path(args.out), args.points)}")
+
+
+def cmd_eval(args) -> None:
+    engine = _engine(args.engine, _resolution(args.resolution))
+    values = {}
+    for item in args.input:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise UserError(f"--input: expected NAME=VALUE, got '{item}'")
+        try:
+            values[name] = float(value)
+        except ValueError:
+            raise UserError(f"--input {name}: '{value}' is not a number") from None
+    out = engine.evaluate(values)
+    for name, value in out.items():
+        print(f"{name} = {float(np.asarray(value)):.10g}")
+
+
+def cmd_convert(args) -> None:
+    engine = _engine(args.source, _resolution(args.resolution))
+    target = Path(args.target)
+    save_engine(engine, target)
+    print(f"wrote {target}")
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="fuzzyacc", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    d = sub.add_parser("demo", help="print the paper's FC gain surface and plot it")
+    d.add_argument("--out", default="out", help="folder for figures (default: out)")
+    d.add_argument("--points", type=int, default=61, help="grid points per axis of the plot")
+    d.set_defaults(func=cmd_demo)
+    f = sub.add_parser("fuzzy", help="work with fuzzy engines (.yaml, .fll, .fis, built-in)")
+    fs = f.add_subparsers(dest="fuzzy_command", required=True)
+    for name, func, helptext in (
+        ("surface", cmd_surface, "print an engine's surface and optionally plot it"),
+        ("eval", cmd_eval, "evaluate an engine at one point"),
+    ):
+        c = fs.add_parser(name, help=helptext)
+        c.add_argument("engine", help="engine file or built-in name (fc-paper, cc-liu)")
+        c.add_argument("--resolution", help="'exact' (default), 'file' or cells of the midpoint rule")
+        c.set_defaults(func=func)
+    sp = fs.choices["surface"]
+    sp.add_argument("--grid", type=int, default=7, help="printed grid points per axis")
+    sp.add_argument("--points", type=int, default=61, help="plotted grid points per axis")
+    sp.add_argument("--out", help="folder to write the plot to")
+    fs.choices["eval"].add_argument("--input", action="append", default=[], metavar="NAME=VALUE")
+    cv = fs.add_parser("convert", help="convert an engine file (.fis/.fll/.yaml -> .fll/.yaml)")
+    cv.add_argument("source")
+    cv.add_argument("target")
+    cv.add_argument("--resolution")
+    cv.set_defaults(func=cmd_convert)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        args.func(args)
+    except BrokenPipeError:  # output piped into a reader that stopped early
+        return 0
+    except (UserError, FuzzyError, OSError) as err:
+        print(f"fuzzyacc: error: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
