@@ -5,8 +5,9 @@ their own environment without installing fuzzyacc there.
 """
 
 import sys
-import tomllib
 from pathlib import Path
+
+import tomllib
 
 with open(Path(__file__).resolve().parent.parent / "pyproject.toml", "rb") as f:
     extras = tomllib.load(f)["project"]["optional-dependencies"]

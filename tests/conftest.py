@@ -35,8 +35,10 @@ def peers():
         proc = subprocess.run(
             [exe, str(PEER_SCRIPTS / script), *args],
             input=json.dumps(stdin) if stdin is not None else None,
-            capture_output=True, text=True, check=False,
-        )  # fmt: skip
+            capture_output=True,
+            text=True,
+            check=False,
+        )
         if proc.returncode != 0:
             raise AssertionError(f"{script} failed:\n{proc.stderr}")
         return json.loads(proc.stdout)

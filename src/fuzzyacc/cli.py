@@ -33,7 +33,9 @@ def _resolution(text: str | None):
     try:
         value = int(text)
     except ValueError:
-        raise UserError(f"--resolution: expected 'exact', 'file' or a whole number, got '{text}'") from None
+        raise UserError(
+            f"--resolution: expected 'exact', 'file' or a whole number, got '{text}'"
+        ) from None
     if value < 1:
         raise UserError(f"--resolution: must be >= 1, got {value}")
     return value
@@ -114,7 +116,9 @@ def parser() -> argparse.ArgumentParser:
     ):
         c = fs.add_parser(name, help=helptext)
         c.add_argument("engine", help="engine file or built-in name (fc-paper, cc-liu)")
-        c.add_argument("--resolution", help="'exact' (default), 'file' or cells of the midpoint rule")
+        c.add_argument(
+            "--resolution", help="'exact' (default), 'file' or cells of the midpoint rule"
+        )
         c.set_defaults(func=func)
     sp = fs.choices["surface"]
     sp.add_argument("--grid", type=int, default=7, help="printed grid points per axis")

@@ -58,8 +58,14 @@ def test_wrong_inputs_are_refused(fc):
         fc.evaluate({"E2": 1.0})
 
 
-def random_engine(seed: int, hedges: bool, connectives: str, implication: str,
-                  aggregation: str, weighted: bool = False) -> Engine:  # fmt: skip
+def random_engine(
+    seed: int,
+    hedges: bool,
+    connectives: str,
+    implication: str,
+    aggregation: str,
+    weighted: bool = False,
+) -> Engine:
     rng = np.random.default_rng(seed)
 
     def tri():
@@ -68,41 +74,70 @@ def random_engine(seed: int, hedges: bool, connectives: str, implication: str,
     def trap():
         return Trapezoid(*np.sort(rng.uniform(-2, 2, 4)))
 
-    inputs = [InputVariable(f"x{i}", (-2, 2), {f"t{k}": (tri() if k % 2 else trap())
-                                               for k in range(4)}) for i in range(3)]  # fmt: skip
+    inputs = [
+        InputVariable(f"x{i}", (-2, 2), {f"t{k}": (tri() if k % 2 else trap()) for k in range(4)})
+        for i in range(3)
+    ]
     if weighted:
-        outs = [OutputVariable("y", (-5, 5), {f"t{k}": Linear(rng.normal(size=4)) if k % 2
-                               else Constant(rng.normal()) for k in range(4)},
-                               defuzzifier="wtaver", aggregation=None)]  # fmt: skip
+        outs = [
+            OutputVariable(
+                "y",
+                (-5, 5),
+                {
+                    f"t{k}": Linear(rng.normal(size=4)) if k % 2 else Constant(rng.normal())
+                    for k in range(4)
+                },
+                defuzzifier="wtaver",
+                aggregation=None,
+            )
+        ]
     else:
-        outs = [OutputVariable(f"y{o}", (-2, 2), {f"t{k}": tri() for k in range(5)},
-                               aggregation=aggregation) for o in range(2)]  # fmt: skip
+        outs = [
+            OutputVariable(
+                f"y{o}", (-2, 2), {f"t{k}": tri() for k in range(5)}, aggregation=aggregation
+            )
+            for o in range(2)
+        ]
     rules = []
     words = ["", "not ", "very ", "somewhat ", "extremely ", "seldom "] if hedges else [""]
     for _ in range(25):
         n = rng.integers(1, 4)
         conn = connectives if connectives != "mixed" else rng.choice(["and", "or"])
-        props = [f"x{i} is {rng.choice(words)}t{rng.integers(4)}"
-                 for i in rng.choice(3, n, replace=False)]  # fmt: skip
-        cons = [f"{o.name} is {rng.choice(words) if not weighted else ''}t{rng.integers(4)}"
-                for o in outs]  # fmt: skip
+        props = [
+            f"x{i} is {rng.choice(words)}t{rng.integers(4)}"
+            for i in rng.choice(3, n, replace=False)
+        ]
+        cons = [
+            f"{o.name} is {rng.choice(words) if not weighted else ''}t{rng.integers(4)}"
+            for o in outs
+        ]
         w = f" with {rng.uniform(0.2, 1):.3f}" if rng.random() < 0.3 else ""
         rules.append(f"if {f' {conn} '.join(props)} then {' and '.join(cons)}{w}")
     conj = "min" if implication == "min" else "prod"
-    block = RuleBlock(rules, conjunction=conj, disjunction="max" if conj == "min" else "probor",
-                      implication=implication)  # fmt: skip
+    block = RuleBlock(
+        rules,
+        conjunction=conj,
+        disjunction="max" if conj == "min" else "probor",
+        implication=implication,
+    )
     return Engine(inputs, outs, [block])
 
 
 @pytest.mark.parametrize("seed", range(4))
 @pytest.mark.parametrize(
     ("hedges", "connectives", "implication", "aggregation", "weighted"),
-    [(False, "and", "min", "max", False), (True, "and", "prod", "max", False),
-     (True, "or", "min", "sum", False), (True, "and", "min", "sum", False),
-     (False, "and", "min", "max", True), (True, "or", "min", "max", True)],
-)  # fmt: skip
-def test_compiled_path_equals_numpy_path(seed, hedges, connectives, implication, aggregation,
-                                         weighted):  # fmt: skip
+    [
+        (False, "and", "min", "max", False),
+        (True, "and", "prod", "max", False),
+        (True, "or", "min", "sum", False),
+        (True, "and", "min", "sum", False),
+        (False, "and", "min", "max", True),
+        (True, "or", "min", "max", True),
+    ],
+)
+def test_compiled_path_equals_numpy_path(
+    seed, hedges, connectives, implication, aggregation, weighted
+):
     e = random_engine(seed, hedges, connectives, implication, aggregation, weighted)
     assert e.plan is not None
     x = np.random.default_rng(seed + 100).uniform(-2.5, 2.5, (3000, 3))

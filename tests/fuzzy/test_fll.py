@@ -70,11 +70,15 @@ def test_round_trip(engine):
         (("aggregation: Maximum", "aggregation: Median"), "unknown S-norm 'Median'"),
         (("then Power is HIGH", "then Power is HUGE"), "output 'Power' has no term 'HUGE'"),
         (("activation: General", "activation: Highest 2"), "only General activation"),
-        (("  enabled: true\n  range: 0.000 1.000\n  lock-range: false\n  aggregation",
-          "  colour: red\n  range: 0.000 1.000\n  lock-range: false\n  aggregation"),
-         "unknown key 'colour'"),
+        (
+            (
+                "  enabled: true\n  range: 0.000 1.000\n  lock-range: false\n  aggregation",
+                "  colour: red\n  range: 0.000 1.000\n  lock-range: false\n  aggregation",
+            ),
+            "unknown key 'colour'",
+        ),
     ],
-)  # fmt: skip
+)
 def test_errors_name_file_and_line(replace, message):
     with pytest.raises(FormatError, match=message) as err:
         fll.loads(SIMPLE.replace(*replace, 1), "engine.fll")

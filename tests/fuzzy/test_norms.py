@@ -53,8 +53,16 @@ def test_matlab_aliases():
 
 @pytest.mark.parametrize(
     ("hedge", "x", "want"),
-    [("not", 0.3, 0.7), ("very", 0.3, 0.09), ("somewhat", 0.25, 0.5), ("extremely", 0.25, 0.125),
-     ("extremely", 0.75, 0.875), ("seldom", 0.32, 0.4), ("seldom", 0.68, 0.6), ("any", 0.0, 1.0)],
-)  # fmt: skip
+    [
+        ("not", 0.3, 0.7),
+        ("very", 0.3, 0.09),
+        ("somewhat", 0.25, 0.5),
+        ("extremely", 0.25, 0.125),
+        ("extremely", 0.75, 0.875),
+        ("seldom", 0.32, 0.4),
+        ("seldom", 0.68, 0.6),
+        ("any", 0.0, 1.0),
+    ],
+)
 def test_hedges(hedge, x, want):
     assert float(HEDGES[hedge](np.array(x))) == pytest.approx(want)

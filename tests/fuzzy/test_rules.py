@@ -31,10 +31,16 @@ def test_any_hedge_needs_no_term():
 
 @pytest.mark.parametrize(
     "text",
-    ["E2 is NB then Kp is PB", "if E2 is then Kp is PB", "if E2 NB then Kp is PB",
-     "if E2 is NB then Kp is PB with 2", "if E2 is NB then Kp is PB with x",
-     "if E2 is NB then Kp is PB extra", "if (E2 is NB then Kp is PB"],
-)  # fmt: skip
+    [
+        "E2 is NB then Kp is PB",
+        "if E2 is then Kp is PB",
+        "if E2 NB then Kp is PB",
+        "if E2 is NB then Kp is PB with 2",
+        "if E2 is NB then Kp is PB with x",
+        "if E2 is NB then Kp is PB extra",
+        "if (E2 is NB then Kp is PB",
+    ],
+)
 def test_bad_rules_name_the_problem(text):
     with pytest.raises(FuzzyError, match="rule '"):
         parse_rule(text)

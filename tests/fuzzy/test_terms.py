@@ -94,11 +94,21 @@ def test_nan_propagates_and_shape_kept():
 
 
 PL_TERMS = [
-    T.Triangle(-1, 0, 2), T.Triangle(0, 0, 1), T.Triangle(-1, 1, 1), T.Trapezoid(-2, -1, 1, 3),
-    T.Trapezoid(0, 0, 1, 1), T.Rectangle(-1, 1), T.Ramp(-1, 2), T.Ramp(2, -1),
-    T.Binary(0.5, math.inf), T.Binary(0.5, -math.inf), T.Discrete([-1, 0.2, 0, 1, 2, 0.3]),
-    T.Triangle(-math.inf, 0, 1), T.Trapezoid(-1, 0, 1, math.inf), T.Triangle(0, 1, 2, height=0.4),
-]  # fmt: skip
+    T.Triangle(-1, 0, 2),
+    T.Triangle(0, 0, 1),
+    T.Triangle(-1, 1, 1),
+    T.Trapezoid(-2, -1, 1, 3),
+    T.Trapezoid(0, 0, 1, 1),
+    T.Rectangle(-1, 1),
+    T.Ramp(-1, 2),
+    T.Ramp(2, -1),
+    T.Binary(0.5, math.inf),
+    T.Binary(0.5, -math.inf),
+    T.Discrete([-1, 0.2, 0, 1, 2, 0.3]),
+    T.Triangle(-math.inf, 0, 1),
+    T.Trapezoid(-1, 0, 1, math.inf),
+    T.Triangle(0, 1, 2, height=0.4),
+]
 
 
 @pytest.mark.parametrize("term", PL_TERMS, ids=repr)
@@ -111,10 +121,18 @@ def test_vertices_reproduce_membership_everywhere_including_corners(term):
 
 @pytest.mark.parametrize(
     "term",
-    [mf.gaussmf([0.4, 0]), mf.gbellmf([1, 2, 0]), mf.sigmf([3, 0]), mf.smf([-1, 2]),
-     T.Spike(0, 3), T.Cosine(0, 2), mf.pimf([-3, -1, 1, 3]), T.Triangle(-1, 0, 2)],
+    [
+        mf.gaussmf([0.4, 0]),
+        mf.gbellmf([1, 2, 0]),
+        mf.sigmf([3, 0]),
+        mf.smf([-1, 2]),
+        T.Spike(0, 3),
+        T.Cosine(0, 2),
+        mf.pimf([-3, -1, 1, 3]),
+        T.Triangle(-1, 0, 2),
+    ],
     ids=repr,
-)  # fmt: skip
+)
 def test_lipschitz_bound_holds(term):
     x = np.linspace(-5, 5, 400001)
     slope = np.abs(np.diff(term(x))) / np.diff(x)
@@ -124,10 +142,16 @@ def test_lipschitz_bound_holds(term):
 
 @pytest.mark.parametrize(
     "bad",
-    [lambda: T.Triangle(1, 0, 2), lambda: T.Trapezoid(0, 2, 1, 3), lambda: T.Gaussian(0, 0),
-     lambda: T.Triangle(0, math.nan, 1), lambda: mf.trimf([0, 1]), lambda: T.Discrete([1, 0, 0, 1]),
-     lambda: T.make_term("Nope", [1, 2])],
-)  # fmt: skip
+    [
+        lambda: T.Triangle(1, 0, 2),
+        lambda: T.Trapezoid(0, 2, 1, 3),
+        lambda: T.Gaussian(0, 0),
+        lambda: T.Triangle(0, math.nan, 1),
+        lambda: mf.trimf([0, 1]),
+        lambda: T.Discrete([1, 0, 0, 1]),
+        lambda: T.make_term("Nope", [1, 2]),
+    ],
+)
 def test_bad_parameters_are_refused(bad):
     with pytest.raises(FuzzyError):
         bad()
@@ -139,6 +163,12 @@ def test_make_term_reads_trailing_height():
 
 
 def test_matlab_round_trip():
-    for name, params in [("trimf", [0, 1, 2]), ("gaussmf", [0.5, 1]), ("gbellmf", [1, 2, 3]),
-                         ("sigmf", [2, 1]), ("gauss2mf", [1, 0, 2, 1]), ("dsigmf", [1, 2, 3, 4])]:  # fmt: skip
+    for name, params in [
+        ("trimf", [0, 1, 2]),
+        ("gaussmf", [0.5, 1]),
+        ("gbellmf", [1, 2, 3]),
+        ("sigmf", [2, 1]),
+        ("gauss2mf", [1, 0, 2, 1]),
+        ("dsigmf", [1, 2, 3, 4]),
+    ]:
         assert mf.to_matlab(mf.MATLAB[name](params)) == (name, [float(p) for p in params])

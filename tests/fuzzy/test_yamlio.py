@@ -8,15 +8,23 @@ from fuzzyacc.fuzzy.io import builtin_engine, load_engine, save_engine
 from fuzzyacc.fuzzy.terms import Triangle
 
 REF_FC = {  # the paper's Figure 13, row NS, as printed in the reference
-    "NB": "PS,NS,ZO", "NM": "PS,NS,ZO", "NS": "ZO,ZO,PS", "ZO": "ZO,PS,PS",
-    "PS": "NS,PS,PM", "PM": "NM,PM,PM", "PB": "NB,PM,PB",
-}  # fmt: skip
+    "NB": "PS,NS,ZO",
+    "NM": "PS,NS,ZO",
+    "NS": "ZO,ZO,PS",
+    "ZO": "ZO,PS,PS",
+    "PS": "NS,PS,PM",
+    "PM": "NM,PM,PM",
+    "PB": "NB,PM,PB",
+}
 
 
 def test_fc_paper_table_matches_the_reference():
     e = builtin_engine("fc-paper")
-    row = {r.propositions()[1].term: ",".join(c.term for c in r.consequents)
-           for r in e.rules if r.propositions()[0].term == "NS"}  # fmt: skip
+    row = {
+        r.propositions()[1].term: ",".join(c.term for c in r.consequents)
+        for r in e.rules
+        if r.propositions()[0].term == "NS"
+    }
     assert row == REF_FC
     # symmetric in E2, as the paper's prose says
     x = np.random.default_rng(0).uniform(-3, 3, (500, 2))
@@ -60,15 +68,24 @@ def test_minimal_file_works():
 @pytest.mark.parametrize(
     ("replace", "message"),
     [
-        (("range: [0, 1], terms: {lo", "range: [1, 0], terms: {lo"), "inputs.a.range: min must be below max"),
-        (("[trimf, 0, 0, 1], hi: [Tri", "[trimf, 0, x, 1], hi: [Tri"), r"inputs.a.terms.lo\[2\]: must be a number"),
-        (("[trimf, 0, 0, 1], hi: [Tri", "[blob, 0, 0, 1], hi: [Tri"), "inputs.a.terms.lo: unknown shape 'blob'"),
+        (
+            ("range: [0, 1], terms: {lo", "range: [1, 0], terms: {lo"),
+            "inputs.a.range: min must be below max",
+        ),
+        (
+            ("[trimf, 0, 0, 1], hi: [Tri", "[trimf, 0, x, 1], hi: [Tri"),
+            r"inputs.a.terms.lo\[2\]: must be a number",
+        ),
+        (
+            ("[trimf, 0, 0, 1], hi: [Tri", "[blob, 0, 0, 1], hi: [Tri"),
+            "inputs.a.terms.lo: unknown shape 'blob'",
+        ),
         (("name: t", "name: t\ncolour: red"), "file: unknown key 'colour'"),
         (("rules: [", "ruels: ["), "unknown key 'ruels'"),
         (("then y is hi", "then y is mid"), "output 'y' has no term 'mid'"),
         (("inputs:", "inputs: 3\nx:"), "unknown key 'x'"),
     ],
-)  # fmt: skip
+)
 def test_errors_name_the_field(replace, message):
     with pytest.raises(FormatError, match=message) as err:
         yamlio.loads(BASE.replace(*replace, 1), "e.yaml")
@@ -82,7 +99,10 @@ def test_empty_broken_or_unsafe_yaml_is_refused(text):
 
 
 def test_table_cell_count_is_checked():
-    text = open(builtin_engine.__globals__["resources"].files("fuzzyacc")
-                / "data/fuzzy/fc-paper.yaml").read().replace("ZO PM NM]", "ZO PM]", 1)  # fmt: skip
+    text = (
+        open(builtin_engine.__globals__["resources"].files("fuzzyacc") / "data/fuzzy/fc-paper.yaml")
+        .read()
+        .replace("ZO PM NM]", "ZO PM]", 1)
+    )
     with pytest.raises(FormatError, match=r"table.cells.NB\[6\]: needs 3 terms"):
         yamlio.loads(text, "fc.yaml")

@@ -34,16 +34,28 @@ def with_pyfuzzylite():
         name="fc",
         input_variables=[variable(fl.InputVariable, n) for n in ("E2", "Vr")],
         output_variables=[
-            variable(fl.OutputVariable, n, aggregation=fl.Maximum(),
-                     defuzzifier=fl.Centroid(job.get("fuzzylite_resolution", 1000)))
+            variable(
+                fl.OutputVariable,
+                n,
+                aggregation=fl.Maximum(),
+                defuzzifier=fl.Centroid(job.get("fuzzylite_resolution", 1000)),
+            )
             for n in OUTS
         ],
-        rule_blocks=[fl.RuleBlock(
-            conjunction=fl.Minimum(), implication=fl.Minimum(), activation=fl.General(),
-            rules=[fl.Rule.create(f"if E2 is {r[0]} and Vr is {r[1]} then "
-                                  + " and ".join(f"{o} is {t}" for o, t in zip(OUTS, r[2:])))
-                   for r in job["rules"]],
-        )],
+        rule_blocks=[
+            fl.RuleBlock(
+                conjunction=fl.Minimum(),
+                implication=fl.Minimum(),
+                activation=fl.General(),
+                rules=[
+                    fl.Rule.create(
+                        f"if E2 is {r[0]} and Vr is {r[1]} then "
+                        + " and ".join(f"{o} is {t}" for o, t in zip(OUTS, r[2:]))
+                    )
+                    for r in job["rules"]
+                ],
+            )
+        ],
     )
     engine.input_values = x
     engine.process()
@@ -61,8 +73,10 @@ def with_skfuzzy():
 
     e2, vr = variable(ctrl.Antecedent, "E2"), variable(ctrl.Antecedent, "Vr")
     outs = {n: variable(ctrl.Consequent, n) for n in OUTS}
-    rules = [ctrl.Rule(e2[r[0]] & vr[r[1]], tuple(outs[o][t] for o, t in zip(OUTS, r[2:])))
-             for r in job["rules"]]
+    rules = [
+        ctrl.Rule(e2[r[0]] & vr[r[1]], tuple(outs[o][t] for o, t in zip(OUTS, r[2:])))
+        for r in job["rules"]
+    ]
     sim = ctrl.ControlSystemSimulation(ctrl.ControlSystem(rules))
     result = []
     for a, b in x:  # scalar path: the array path crashes on unused terms (skfuzzy #313)

@@ -11,6 +11,17 @@ from .terms import TERM_TYPES, Term, make_term
 from .variables import InputVariable, OutputVariable, RuleBlock
 
 __all__ = [
-    "TERM_TYPES", "Engine", "FormatError", "FuzzyError", "InputVariable", "OutputVariable",
-    "Proposition", "Rule", "RuleBlock", "Term", "make_term", "mf", "parse_rule",
-]  # fmt: skip
+    "TERM_TYPES",
+    "Engine",
+    "FormatError",
+    "FuzzyError",
+    "InputVariable",
+    "OutputVariable",
+    "Proposition",
+    "Rule",
+    "RuleBlock",
+    "Term",
+    "make_term",
+    "mf",
+    "parse_rule",
+]

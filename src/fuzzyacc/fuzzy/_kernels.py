@@ -278,13 +278,42 @@ def _hedged(y, hedges, r, p):
 
 
 def _fast_eval(
-    x, clamp, in_lo, in_hi,
-    it_var, it_x, it_y, it_n, it_left, it_right,
-    r_term, r_hedge, r_conn, r_weight, r_sparse,
-    cr_start, c_out, c_term, c_hedge,
-    o_kind, o_impl, o_agg, o_method, o_nterms,
-    bp, nbp, la, lb, act, aidx, an, ts_coef, cmax, nchunks, out,
-):  # fmt: skip
+    x,
+    clamp,
+    in_lo,
+    in_hi,
+    it_var,
+    it_x,
+    it_y,
+    it_n,
+    it_left,
+    it_right,
+    r_term,
+    r_hedge,
+    r_conn,
+    r_weight,
+    r_sparse,
+    cr_start,
+    c_out,
+    c_term,
+    c_hedge,
+    o_kind,
+    o_impl,
+    o_agg,
+    o_method,
+    o_nterms,
+    bp,
+    nbp,
+    la,
+    lb,
+    act,
+    aidx,
+    an,
+    ts_coef,
+    cmax,
+    nchunks,
+    out,
+):
     """Whole-engine evaluation for flat rule bases with piecewise-linear inputs.
 
     Sparse rules (AND rules whose first proposition has no hedge, and whose consequents
@@ -377,9 +406,25 @@ def _fast_eval(
             for o in range(n_out):
                 if o_kind[o] == 0:
                     n = envelope(
-                        lev[o], trm[o], cnt[o], bp[o], nbp[o], la[o], lb[o], act[o], aidx[o],
-                        an[o], o_impl[o], o_agg[o], cand, ph, pa, pb, ex, ef,
-                    )  # fmt: skip
+                        lev[o],
+                        trm[o],
+                        cnt[o],
+                        bp[o],
+                        nbp[o],
+                        la[o],
+                        lb[o],
+                        act[o],
+                        aidx[o],
+                        an[o],
+                        o_impl[o],
+                        o_agg[o],
+                        cand,
+                        ph,
+                        pa,
+                        pb,
+                        ex,
+                        ef,
+                    )
                     out[b, o] = polyline_defuzzify(ex, ef, n, o_method[o])
                     continue
                 num = 0.0

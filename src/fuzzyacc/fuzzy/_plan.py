@@ -22,8 +22,14 @@ if TYPE_CHECKING:
 
 _AND = {"Minimum": K.AND_MIN, "AlgebraicProduct": K.AND_PROD}
 _OR = {"Maximum": K.OR_MAX, "AlgebraicSum": K.OR_PROBOR}
-_HEDGE = {"not": K.H_NOT, "very": K.H_VERY, "somewhat": K.H_SOMEWHAT,
-          "extremely": K.H_EXTREMELY, "seldom": K.H_SELDOM, "any": K.H_ANY}  # fmt: skip
+_HEDGE = {
+    "not": K.H_NOT,
+    "very": K.H_VERY,
+    "somewhat": K.H_SOMEWHAT,
+    "extremely": K.H_EXTREMELY,
+    "seldom": K.H_SELDOM,
+    "any": K.H_ANY,
+}
 _PARALLEL_FROM = 4096  # batch size from which the multi-threaded kernel pays
 
 
@@ -75,8 +81,9 @@ def build_plan(engine: Engine) -> Plan | None:
     if not rules or any(b.threshold > 0 for _, b in rules):
         return None
     n_props = max(len(r.propositions()) for r, _ in rules)
-    n_hedges = max([len(p.hedges) for r, _ in rules for p in r.propositions() + list(r.consequents)]
-                   + [1])  # fmt: skip
+    n_hedges = max(
+        [len(p.hedges) for r, _ in rules for p in r.propositions() + list(r.consequents)] + [1]
+    )
     r_term = np.full((len(rules), n_props), -1, dtype=np.int64)
     r_hedge = np.full((len(rules), n_props, n_hedges), -1, dtype=np.int64)
     r_conn = np.zeros(len(rules), dtype=np.int64)
@@ -197,8 +204,9 @@ def build_plan(engine: Engine) -> Plan | None:
         o_kind=np.array([1 if o.is_weighted else 0 for o in engine.outputs], dtype=np.int64),
         o_impl=o_impl,
         o_agg=o_agg,
-        o_method=np.array([defuzz.METHOD_CODES[o.defuzzifier] for o in engine.outputs],
-                          dtype=np.int64),  # fmt: skip
+        o_method=np.array(
+            [defuzz.METHOD_CODES[o.defuzzifier] for o in engine.outputs], dtype=np.int64
+        ),
         o_nterms=np.array([len(o.terms) for o in engine.outputs], dtype=np.int64),
         bp=bp,
         nbp=nbp,

@@ -26,9 +26,14 @@ from .norms import SNORMS, TNORMS
 #: Cells of the midpoint rule when an exact result is asked of a smooth set.
 NUMERIC_RESOLUTION = 10_000
 METHOD_CODES = {
-    "centroid": K.CENTROID, "bisector": K.BISECTOR, "mom": K.MOM, "som": K.SOM,
-    "lom": K.LOM, "wtaver": K.WAVG, "wtsum": K.WSUM,
-}  # fmt: skip
+    "centroid": K.CENTROID,
+    "bisector": K.BISECTOR,
+    "mom": K.MOM,
+    "som": K.SOM,
+    "lom": K.LOM,
+    "wtaver": K.WAVG,
+    "wtsum": K.WSUM,
+}
 EXACT_IMPLICATIONS = {"Minimum": K.IMPL_MIN, "AlgebraicProduct": K.IMPL_PROD}
 EXACT_AGGREGATIONS = {"Maximum": K.AGG_MAX, "UnboundedSum": K.AGG_SUM}
 #: Aggregations that are 1-Lipschitz in each argument: the error bound holds for them.
@@ -79,8 +84,9 @@ class PLGeometry:
         return 2 + pieces + crossings
 
 
-def exact(levels, term_index, geometry: PLGeometry, implication: str, aggregation: str,
-          method: str) -> np.ndarray:  # fmt: skip
+def exact(
+    levels, term_index, geometry: PLGeometry, implication: str, aggregation: str, method: str
+) -> np.ndarray:
     """Exact defuzzification of activation degrees ``levels`` (B, M) of terms ``term_index``."""
     agg = EXACT_AGGREGATIONS[aggregation]
     impl = EXACT_IMPLICATIONS[implication]
@@ -93,9 +99,19 @@ def exact(levels, term_index, geometry: PLGeometry, implication: str, aggregatio
         levels, term_index = per_term, np.arange(per_term.shape[1], dtype=np.int64)
     cmax = geometry.cmax(levels.shape[1], agg)
     return K.pl_defuzzify_batch(
-        levels, term_index, geometry.bp, geometry.la, geometry.lb, geometry.act,
-        geometry.aidx, geometry.an, impl, agg, METHOD_CODES[method], cmax,
-    )  # fmt: skip
+        levels,
+        term_index,
+        geometry.bp,
+        geometry.la,
+        geometry.lb,
+        geometry.act,
+        geometry.aidx,
+        geometry.an,
+        impl,
+        agg,
+        METHOD_CODES[method],
+        cmax,
+    )
 
 
 def midpoints(lo: float, hi: float, resolution: int) -> np.ndarray:
@@ -103,8 +119,16 @@ def midpoints(lo: float, hi: float, resolution: int) -> np.ndarray:
     return lo + (np.arange(resolution) + 0.5) * ((hi - lo) / resolution)
 
 
-def grid(activations, terms: dict, lo: float, hi: float, aggregation: str, method: str,
-         resolution: int, batch: int) -> np.ndarray:  # fmt: skip
+def grid(
+    activations,
+    terms: dict,
+    lo: float,
+    hi: float,
+    aggregation: str,
+    method: str,
+    resolution: int,
+    batch: int,
+) -> np.ndarray:
     """Midpoint-rule defuzzification of any set (any shapes and norms)."""
     x = midpoints(lo, hi, resolution)
     mu = {name: term.membership(x) for name, term in terms.items()}
@@ -117,8 +141,11 @@ def grid(activations, terms: dict, lo: float, hi: float, aggregation: str, metho
         for act in activations:
             deg = np.broadcast_to(act.degree, (batch,))[s:e, None]
             y = snorm(y, TNORMS[act.implication](deg, mu[act.term][None, :]))
-        out[s:e] = y.sum(axis=1) * (hi - lo) / resolution if method == "area" else \
-            _grid_defuzzify(x, y, method)
+        out[s:e] = (
+            y.sum(axis=1) * (hi - lo) / resolution
+            if method == "area"
+            else _grid_defuzzify(x, y, method)
+        )
     return out
 
 
@@ -141,8 +168,9 @@ def _grid_defuzzify(x: np.ndarray, y: np.ndarray, method: str) -> np.ndarray:
         return np.nanmean(xs, axis=1)
 
 
-def centroid_error_bound(lipschitz: float, peak: float, area: np.ndarray, lo: float,
-                         hi: float, resolution: int) -> np.ndarray:  # fmt: skip
+def centroid_error_bound(
+    lipschitz: float, peak: float, area: np.ndarray, lo: float, hi: float, resolution: int
+) -> np.ndarray:
     """Bound on the midpoint-rule centroid error.
 
     For an aggregated set ``f`` with ``|f'| <= L`` and ``0 <= f <= peak`` on [lo, hi],

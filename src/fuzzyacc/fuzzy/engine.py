@@ -12,6 +12,7 @@ kernel; anything else runs on the general numpy path, which gives the same numbe
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 
@@ -37,8 +38,14 @@ class Engine:
     name, description : str
     """
 
-    def __init__(self, inputs: Sequence[InputVariable], outputs: Sequence[OutputVariable],
-                 blocks: Sequence[RuleBlock], name: str = "engine", description: str = ""):  # fmt: skip
+    def __init__(
+        self,
+        inputs: Sequence[InputVariable],
+        outputs: Sequence[OutputVariable],
+        blocks: Sequence[RuleBlock],
+        name: str = "engine",
+        description: str = "",
+    ):
         self.name = name
         self.description = description
         self.inputs = list(inputs)
@@ -114,6 +121,16 @@ class Engine:
                 return o
         raise FuzzyError(f"engine '{self.name}' has no output '{name}'")
 
+    def with_outputs(self, **changes) -> Engine:
+        """A copy with every output variable's fields changed, e.g. ``resolution=1000``."""
+        outputs = [dataclasses.replace(o, **changes) for o in self.outputs]
+        return Engine(self.inputs, outputs, self.blocks, self.name, self.description)
+
+    def with_blocks(self, **changes) -> Engine:
+        """A copy with every rule block's fields changed, e.g. ``threshold=1e-6``."""
+        blocks = [dataclasses.replace(b, **changes) for b in self.blocks]
+        return Engine(self.inputs, self.outputs, blocks, self.name, self.description)
+
     def reset(self) -> None:
         """Forget the previous outputs kept for ``lock_previous``."""
         self._previous = {o.name: math.nan for o in self.outputs}
@@ -140,7 +157,9 @@ class Engine:
                 + (f"; missing {missing}" if missing else "")
                 + (f"; unknown {extra}" if extra else "")
             )
-        arrays = np.broadcast_arrays(*(np.asarray(inputs[n], dtype=float) for n in self.input_names))
+        arrays = np.broadcast_arrays(
+            *(np.asarray(inputs[n], dtype=float) for n in self.input_names)
+        )
         shape = arrays[0].shape
         flat = np.stack([a.reshape(-1) for a in arrays], axis=1)
         y = self._evaluate_flat(flat)
@@ -224,9 +243,12 @@ class Engine:
                 bound[:, k] = 0.0
                 continue
             impls = {a.implication for a in acts[out.name]}
-            if (out.defuzzifier != "centroid" or not acts[out.name]
-                    or not impls <= set(defuzz.EXACT_IMPLICATIONS)
-                    or out.aggregation not in defuzz.BOUNDED_AGGREGATIONS):  # fmt: skip
+            if (
+                out.defuzzifier != "centroid"
+                or not acts[out.name]
+                or not impls <= set(defuzz.EXACT_IMPLICATIONS)
+                or out.aggregation not in defuzz.BOUNDED_AGGREGATIONS
+            ):
                 continue
             counts = {n: sum(a.term == n for a in acts[out.name]) for n in out.terms}
             lips = {n: t.lipschitz() for n, t in out.terms.items()}
@@ -237,8 +259,9 @@ class Engine:
                 lip = sum(counts[n] * lips[n] for n in counts if counts[n])
                 peak = sum(counts[n] * abs(out.terms[n].height) for n in counts)
             res = out.resolution or defuzz.NUMERIC_RESOLUTION
-            area = defuzz.grid(acts[out.name], out.terms, *out.range, out.aggregation, "area",
-                               res, flat.shape[0])  # fmt: skip
+            area = defuzz.grid(
+                acts[out.name], out.terms, *out.range, out.aggregation, "area", res, flat.shape[0]
+            )
             bound[:, k] = defuzz.centroid_error_bound(lip, peak, area, *out.range, res)
         return bound.reshape(*x.shape[:-1], len(self.outputs))
 
@@ -261,8 +284,12 @@ class Engine:
         return next(v for v in self.inputs if v.name == name)
 
     def _exact_ok(self, out: OutputVariable) -> bool:
-        impls = {b.implication for b in self.blocks for r in b.rules
-                 if any(c.variable == out.name for c in r.consequents)}  # fmt: skip
+        impls = {
+            b.implication
+            for b in self.blocks
+            for r in b.rules
+            if any(c.variable == out.name for c in r.consequents)
+        }
         return (
             out.name in self._geometry
             and out.aggregation in defuzz.EXACT_AGGREGATIONS
@@ -280,9 +307,13 @@ class Engine:
             levels = np.column_stack([np.broadcast_to(a.degree, (batch,)) for a in acts])
             index = np.array([names.index(a.term) for a in acts])
             return defuzz.exact(
-                levels, index, self._geometry[out.name], acts[0].implication,
-                out.aggregation, out.defuzzifier,
-            )  # fmt: skip
+                levels,
+                index,
+                self._geometry[out.name],
+                acts[0].implication,
+                out.aggregation,
+                out.defuzzifier,
+            )
         resolution = out.resolution or defuzz.NUMERIC_RESOLUTION
         return defuzz.grid(
             acts, out.terms, *out.range, out.aggregation, out.defuzzifier, resolution, batch

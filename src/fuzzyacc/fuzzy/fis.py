@@ -31,8 +31,13 @@ _RULE_LINE = re.compile(r"^([^,]*),([^(]*)\(([^)]*)\)\s*:\s*(\S+)$")
 
 def _norm(name: str, path, line) -> str:
     """MATLAB or fuzzylite snake_case method name -> fuzzylite norm name."""
-    simple = {"min": "Minimum", "prod": "AlgebraicProduct", "max": "Maximum",
-              "probor": "AlgebraicSum", "sum": "UnboundedSum"}  # fmt: skip
+    simple = {
+        "min": "Minimum",
+        "prod": "AlgebraicProduct",
+        "max": "Maximum",
+        "probor": "AlgebraicSum",
+        "sum": "UnboundedSum",
+    }
     if name in simple:
         return simple[name]
     if re.fullmatch(r"[a-z]+(_[a-z]+)+", name):
@@ -156,15 +161,22 @@ def loads(text: str, path="<string>", resolution: int | None = None) -> Engine:
         no, fields = secs[f"Output{i}"]
         name, rng, terms = _variable(fields, no, path)
         try:
-            outputs.append(OutputVariable(
-                name, rng, terms, defuzzifier=defuzz,
-                aggregation=None if kind == "sugeno" else methods.get("AggMethod", "Maximum"),
-                resolution=None if kind == "sugeno" else resolution,
-            ))  # fmt: skip
+            outputs.append(
+                OutputVariable(
+                    name,
+                    rng,
+                    terms,
+                    defuzzifier=defuzz,
+                    aggregation=None if kind == "sugeno" else methods.get("AggMethod", "Maximum"),
+                    resolution=None if kind == "sugeno" else resolution,
+                )
+            )
         except FuzzyError as err:
             raise FormatError(path, no, str(err)) from None
-    rules = [_rule(line, no, inputs, outputs, path) for line, no in
-             secs.get("Rules", (0, {"_lines": []}))[1]["_lines"]]  # fmt: skip
+    rules = [
+        _rule(line, no, inputs, outputs, path)
+        for line, no in secs.get("Rules", (0, {"_lines": []}))[1]["_lines"]
+    ]
     block = RuleBlock(
         rules,
         conjunction=methods.get("AndMethod", "Minimum"),

@@ -25,10 +25,14 @@ from .variables import InputVariable, OutputVariable, RuleBlock
 
 FUZZYLITE_RESOLUTION = 1000
 _DEFUZZ_NAMES = {
-    "centroid": "Centroid", "bisector": "Bisector", "mom": "MeanOfMaximum",
-    "som": "SmallestOfMaximum", "lom": "LargestOfMaximum", "wtaver": "WeightedAverage",
+    "centroid": "Centroid",
+    "bisector": "Bisector",
+    "mom": "MeanOfMaximum",
+    "som": "SmallestOfMaximum",
+    "lom": "LargestOfMaximum",
+    "wtaver": "WeightedAverage",
     "wtsum": "WeightedSum",
-}  # fmt: skip
+}
 _SECTIONS = ("Engine", "InputVariable", "OutputVariable", "RuleBlock")
 
 
@@ -244,8 +248,14 @@ def _block(sec: _Section, path) -> RuleBlock:
         except (FuzzyError, ValueError) as err:
             raise FormatError(path, no, str(err)) from None
     try:
-        return RuleBlock(rules, name=sec.name, description=description, enabled=enabled,
-                         activation=activation, **opts)  # fmt: skip
+        return RuleBlock(
+            rules,
+            name=sec.name,
+            description=description,
+            enabled=enabled,
+            activation=activation,
+            **opts,
+        )
     except FuzzyError as err:
         raise FormatError(path, sec.line, str(err)) from None
 

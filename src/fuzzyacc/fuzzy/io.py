@@ -44,5 +44,7 @@ def builtin_engine(name: str) -> Engine:
     target = files / f"{name}.yaml"
     if not target.is_file():
         known = sorted(p.name[:-5] for p in files.iterdir() if p.name.endswith(".yaml"))
-        raise FormatError(name, None, f"no built-in engine of that name (known: {', '.join(known)})")
+        raise FormatError(
+            name, None, f"no built-in engine of that name (known: {', '.join(known)})"
+        )
     return yamlio.loads(target.read_text(encoding="utf-8"), f"fuzzyacc:data/fuzzy/{name}.yaml")

@@ -11,9 +11,21 @@ from __future__ import annotations
 
 from .errors import FuzzyError
 from .terms import (
-    Bell, Constant, Gaussian, GaussianProduct, Linear, PiShape, Sigmoid, SigmoidDifference,
-    SigmoidProduct, SShape, Term, Trapezoid, Triangle, ZShape,
-)  # fmt: skip
+    Bell,
+    Constant,
+    Gaussian,
+    GaussianProduct,
+    Linear,
+    PiShape,
+    Sigmoid,
+    SigmoidDifference,
+    SigmoidProduct,
+    SShape,
+    Term,
+    Trapezoid,
+    Triangle,
+    ZShape,
+)
 
 
 def _n(params, n: int, name: str) -> list[float]:
@@ -82,8 +94,24 @@ def linear(p) -> Term:
 
 
 #: MATLAB name -> constructor.
-MATLAB = {f.__name__: f for f in (trimf, trapmf, gaussmf, gauss2mf, gbellmf, sigmf, dsigmf,
-                                  psigmf, zmf, smf, pimf, constant, linear)}  # fmt: skip
+MATLAB = {
+    f.__name__: f
+    for f in (
+        trimf,
+        trapmf,
+        gaussmf,
+        gauss2mf,
+        gbellmf,
+        sigmf,
+        dsigmf,
+        psigmf,
+        zmf,
+        smf,
+        pimf,
+        constant,
+        linear,
+    )
+}
 
 
 def to_matlab(term: Term) -> tuple[str, list[float]]:

@@ -21,8 +21,13 @@ class Surface:
     z: dict[str, np.ndarray]
 
 
-def control_surface(engine: Engine, x_name: str | None = None, y_name: str | None = None,
-                    points: int = 61, fixed: dict[str, float] | None = None) -> Surface:  # fmt: skip
+def control_surface(
+    engine: Engine,
+    x_name: str | None = None,
+    y_name: str | None = None,
+    points: int = 61,
+    fixed: dict[str, float] | None = None,
+) -> Surface:
     """Evaluate ``engine`` on a ``points`` x ``points`` grid over two inputs' universes.
 
     Other inputs are held at ``fixed`` values (default: the middle of their universe).

@@ -473,7 +473,9 @@ class Concave(Term):
         i, e = self.params
         inc = (i <= e) & (x < e)
         dec = (i >= e) & (x > e)
-        return np.where(inc, (e - i) / (2 * e - i - x), np.where(dec, (i - e) / (i - 2 * e + x), 1.0))
+        return np.where(
+            inc, (e - i) / (2 * e - i - x), np.where(dec, (i - e) / (i - 2 * e + x), 1.0)
+        )
 
     def lipschitz(self):
         i, e = self.params
@@ -575,11 +577,30 @@ class Linear(Term):
 TERM_TYPES: dict[str, type[Term]] = {
     cls.kind: cls
     for cls in (
-        Triangle, Trapezoid, Rectangle, Ramp, Binary, Discrete, Gaussian, GaussianProduct,
-        Bell, Sigmoid, SigmoidDifference, SigmoidProduct, SShape, ZShape, PiShape, Spike,
-        Cosine, Concave, Arc, SemiEllipse, Constant, Linear,
+        Triangle,
+        Trapezoid,
+        Rectangle,
+        Ramp,
+        Binary,
+        Discrete,
+        Gaussian,
+        GaussianProduct,
+        Bell,
+        Sigmoid,
+        SigmoidDifference,
+        SigmoidProduct,
+        SShape,
+        ZShape,
+        PiShape,
+        Spike,
+        Cosine,
+        Concave,
+        Arc,
+        SemiEllipse,
+        Constant,
+        Linear,
     )
-}  # fmt: skip
+}
 
 
 def make_term(kind: str, values: list[float]) -> Term:

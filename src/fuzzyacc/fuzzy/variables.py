@@ -12,15 +12,27 @@ from .terms import Constant, Linear, Term
 
 #: Defuzzifier names: canonical short name <- accepted spellings (fuzzylite, MATLAB).
 DEFUZZIFIERS = {
-    "centroid": "centroid", "Centroid": "centroid",
-    "bisector": "bisector", "Bisector": "bisector",
-    "mom": "mom", "MeanOfMaximum": "mom",
-    "som": "som", "SmallestOfMaximum": "som",
-    "lom": "lom", "LargestOfMaximum": "lom",
-    "wtaver": "wtaver", "WeightedAverage": "wtaver",
-    "wtsum": "wtsum", "WeightedSum": "wtsum",
-}  # fmt: skip
+    "centroid": "centroid",
+    "Centroid": "centroid",
+    "bisector": "bisector",
+    "Bisector": "bisector",
+    "mom": "mom",
+    "MeanOfMaximum": "mom",
+    "som": "som",
+    "SmallestOfMaximum": "som",
+    "lom": "lom",
+    "LargestOfMaximum": "lom",
+    "wtaver": "wtaver",
+    "WeightedAverage": "wtaver",
+    "wtsum": "wtsum",
+    "WeightedSum": "wtsum",
+}
 INTEGRAL = ("centroid", "bisector", "mom", "som", "lom")
+
+
+def _set(obj, name: str, value) -> None:
+    """Normalise a field of a frozen dataclass during its own validation."""
+    object.__setattr__(obj, name, value)
 
 
 def _check_range(name: str, rng) -> tuple[float, float]:
@@ -43,7 +55,7 @@ def _check_terms(name: str, terms, allow_empty: bool = False) -> dict[str, Term]
     return terms
 
 
-@dataclass
+@dataclass(frozen=True)
 class InputVariable:
     """An input on the universe ``range`` (min, max).
 
@@ -59,9 +71,9 @@ class InputVariable:
     enabled: bool = True
 
     def __post_init__(self):
-        self.range = _check_range(self.name, self.range)
+        _set(self, "range", _check_range(self.name, self.range))
         # an input without terms is legal: Linear consequents may still read it
-        self.terms = _check_terms(self.name, self.terms, allow_empty=True)
+        _set(self, "terms", _check_terms(self.name, self.terms, allow_empty=True))
         for tname, term in self.terms.items():
             if isinstance(term, Constant | Linear):
                 raise FuzzyError(
@@ -70,7 +82,7 @@ class InputVariable:
                 )
 
 
-@dataclass
+@dataclass(frozen=True)
 class OutputVariable:
     """An output on the universe ``range`` with its defuzzification settings.
 
@@ -93,15 +105,15 @@ class OutputVariable:
     enabled: bool = True
 
     def __post_init__(self):
-        self.range = _check_range(self.name, self.range)
-        self.terms = _check_terms(self.name, self.terms)
+        _set(self, "range", _check_range(self.name, self.range))
+        _set(self, "terms", _check_terms(self.name, self.terms))
         if self.defuzzifier not in DEFUZZIFIERS:
             raise FuzzyError(
                 f"output '{self.name}': unknown defuzzifier '{self.defuzzifier}'; "
                 f"expected one of {', '.join(sorted(set(DEFUZZIFIERS.values())))}"
             )
-        self.defuzzifier = DEFUZZIFIERS[self.defuzzifier]
-        self.aggregation = snorm_name(self.aggregation)
+        _set(self, "defuzzifier", DEFUZZIFIERS[self.defuzzifier])
+        _set(self, "aggregation", snorm_name(self.aggregation))
         if self.resolution is not None and int(self.resolution) < 1:
             raise FuzzyError(f"output '{self.name}': resolution must be >= 1")
         sugeno = [isinstance(t, Constant | Linear) for t in self.terms.values()]
@@ -113,7 +125,9 @@ class OutputVariable:
                 )
         else:
             if self.aggregation is None:
-                raise FuzzyError(f"output '{self.name}': an integral defuzzifier needs an aggregation")
+                raise FuzzyError(
+                    f"output '{self.name}': an integral defuzzifier needs an aggregation"
+                )
             if any(sugeno):
                 raise FuzzyError(
                     f"output '{self.name}': Constant/Linear terms need a weighted defuzzifier"
@@ -124,11 +138,11 @@ class OutputVariable:
         return self.defuzzifier in ("wtaver", "wtsum")
 
 
-@dataclass
+@dataclass(frozen=True)
 class RuleBlock:
     """Rules sharing one conjunction (AND), disjunction (OR) and implication."""
 
-    rules: list[Rule]
+    rules: tuple[Rule, ...]
     conjunction: str | None = "Minimum"
     disjunction: str | None = "Maximum"
     implication: str | None = "Minimum"
@@ -141,16 +155,18 @@ class RuleBlock:
     threshold: float = 0.0
 
     def __post_init__(self):
-        self.rules = [parse_rule(r) if isinstance(r, str) else r for r in self.rules]
-        self.conjunction = tnorm_name(self.conjunction)
-        self.disjunction = snorm_name(self.disjunction)
-        self.implication = tnorm_name(self.implication)
+        _set(self, "rules", tuple(parse_rule(r) if isinstance(r, str) else r for r in self.rules))
+        _set(self, "conjunction", tnorm_name(self.conjunction))
+        _set(self, "disjunction", snorm_name(self.disjunction))
+        _set(self, "implication", tnorm_name(self.implication))
         if self.activation != "General":
             raise FuzzyError(f"rule block '{self.name}': only General activation is supported")
         for rule in self.rules:
             ops = rule.connectives()
             if "and" in ops and self.conjunction is None:
-                raise FuzzyError(f"rule '{rule.text()}' uses 'and' but the block has no conjunction")
+                raise FuzzyError(
+                    f"rule '{rule.text()}' uses 'and' but the block has no conjunction"
+                )
             if "or" in ops and self.disjunction is None:
                 raise FuzzyError(f"rule '{rule.text()}' uses 'or' but the block has no disjunction")
 

@@ -21,12 +21,34 @@ from .rules import Connective, Proposition, Rule, parse_rule
 from .terms import TERM_TYPES, Term, make_term
 from .variables import InputVariable, OutputVariable, RuleBlock
 
-_TOP = {"name", "description", "conjunction", "disjunction", "implication", "aggregation",
-        "defuzzifier", "resolution", "default", "inputs", "outputs", "rules", "table",
-        "tables"}  # fmt: skip
+_TOP = {
+    "name",
+    "description",
+    "conjunction",
+    "disjunction",
+    "implication",
+    "aggregation",
+    "defuzzifier",
+    "resolution",
+    "default",
+    "inputs",
+    "outputs",
+    "rules",
+    "table",
+    "tables",
+}
 _INPUT = {"range", "terms", "clamp", "description"}
-_OUTPUT = {"range", "terms", "defuzzifier", "aggregation", "resolution", "default",
-           "lock_range", "lock_previous", "description"}  # fmt: skip
+_OUTPUT = {
+    "range",
+    "terms",
+    "defuzzifier",
+    "aggregation",
+    "resolution",
+    "default",
+    "lock_range",
+    "lock_previous",
+    "description",
+}
 _TABLE = {"rows", "columns", "outputs", "column_terms", "cells"}
 
 
@@ -55,8 +77,10 @@ class _Reader:
     def term(self, value, where: str) -> Term:
         if not isinstance(value, list) or not value or not isinstance(value[0], str):
             self.fail(where, f"must be [shape, parameters...], got {value!r}")
-        shape, params = value[0], [self.number(p, f"{where}[{i + 1}]")
-                                   for i, p in enumerate(value[1:])]  # fmt: skip
+        shape, params = (
+            value[0],
+            [self.number(p, f"{where}[{i + 1}]") for i, p in enumerate(value[1:])],
+        )
         try:
             if shape in mf.MATLAB:
                 return mf.MATLAB[shape](params)
@@ -108,10 +132,13 @@ def _table_rules(r: _Reader, table, where: str, inputs, outputs) -> list[Rule]:
             if words == ["-"]:
                 continue  # no rule for this cell
             if len(words) != len(outs):
-                r.fail(f"{cw}[{j}]", f"needs {len(outs)} terms ({', '.join(map(str, outs))}), "
-                       f"got '{cell}'")  # fmt: skip
-            ante = Connective("and", Proposition(row_var, str(row_term)),
-                              Proposition(col_var, col_terms[j]))  # fmt: skip
+                r.fail(
+                    f"{cw}[{j}]",
+                    f"needs {len(outs)} terms ({', '.join(map(str, outs))}), got '{cell}'",
+                )
+            ante = Connective(
+                "and", Proposition(row_var, str(row_term)), Proposition(col_var, col_terms[j])
+            )
             cons = tuple(Proposition(str(o), w) for o, w in zip(outs, words))
             rules.append(Rule(ante, cons))
     return rules
@@ -139,22 +166,31 @@ def loads(text: str, path="<string>") -> Engine:
             if "range" not in spec or "terms" not in spec:
                 r.fail(w, "needs 'range' and 'terms'")
             inputs[str(name)] = InputVariable(
-                str(name), r.range(spec["range"], f"{w}.range"),
-                r.terms(spec["terms"], f"{w}.terms"), clamp=bool(spec.get("clamp", True)),
+                str(name),
+                r.range(spec["range"], f"{w}.range"),
+                r.terms(spec["terms"], f"{w}.terms"),
+                clamp=bool(spec.get("clamp", True)),
                 description=str(spec.get("description", "")),
-            )  # fmt: skip
+            )
         outputs = {}
-        for name, spec in r.mapping(doc["outputs"], "outputs", set(map(str, doc["outputs"]))).items():
+        for name, spec in r.mapping(
+            doc["outputs"], "outputs", set(map(str, doc["outputs"]))
+        ).items():
             w = f"outputs.{name}"
             spec = r.mapping(spec, w, _OUTPUT)
             if "range" not in spec or "terms" not in spec:
                 r.fail(w, "needs 'range' and 'terms'")
             get = lambda k, d, spec=spec: spec.get(k, doc.get(k, d))  # noqa: E731
-            weighted = str(get("defuzzifier", "centroid")) in ("wtaver", "wtsum",
-                                                               "WeightedAverage", "WeightedSum")
+            weighted = str(get("defuzzifier", "centroid")) in (
+                "wtaver",
+                "wtsum",
+                "WeightedAverage",
+                "WeightedSum",
+            )
             try:
                 outputs[str(name)] = OutputVariable(
-                    str(name), r.range(spec["range"], f"{w}.range"),
+                    str(name),
+                    r.range(spec["range"], f"{w}.range"),
                     r.terms(spec["terms"], f"{w}.terms"),
                     defuzzifier=str(get("defuzzifier", "centroid")),
                     aggregation=get("aggregation", None if weighted else "max"),
@@ -163,7 +199,7 @@ def loads(text: str, path="<string>") -> Engine:
                     lock_range=bool(spec.get("lock_range", False)),
                     lock_previous=bool(spec.get("lock_previous", False)),
                     description=str(spec.get("description", "")),
-                )  # fmt: skip
+                )
             except FuzzyError as err:
                 r.fail(w, str(err))
         rules = []
@@ -186,9 +222,13 @@ def loads(text: str, path="<string>") -> Engine:
             disjunction=doc.get("disjunction", "max"),
             implication=doc.get("implication", "min"),
         )
-        return Engine(list(inputs.values()), list(outputs.values()), [block],
-                      name=str(doc.get("name", Path(str(path)).stem)),
-                      description=str(doc.get("description", "")))  # fmt: skip
+        return Engine(
+            list(inputs.values()),
+            list(outputs.values()),
+            [block],
+            name=str(doc.get("name", Path(str(path)).stem)),
+            description=str(doc.get("description", "")),
+        )
     except FormatError:
         raise
     except FuzzyError as err:
@@ -227,17 +267,23 @@ def dumps(engine: Engine) -> str:
         "conjunction": blk.conjunction or "none",
         "disjunction": blk.disjunction or "none",
         "implication": blk.implication or "none",
-        "inputs": {v.name: {"range": list(v.range), "terms": terms(v), "clamp": v.clamp}
-                   for v in engine.inputs},  # fmt: skip
+        "inputs": {
+            v.name: {"range": list(v.range), "terms": terms(v), "clamp": v.clamp}
+            for v in engine.inputs
+        },
         "outputs": {
             v.name: {
-                "range": list(v.range), "terms": terms(v), "defuzzifier": v.defuzzifier,
-                "aggregation": v.aggregation or "none", "resolution": v.resolution,
+                "range": list(v.range),
+                "terms": terms(v),
+                "defuzzifier": v.defuzzifier,
+                "aggregation": v.aggregation or "none",
+                "resolution": v.resolution,
                 "default": "nan" if math.isnan(v.default) else v.default,
-                "lock_range": v.lock_range, "lock_previous": v.lock_previous,
+                "lock_range": v.lock_range,
+                "lock_previous": v.lock_previous,
             }
             for v in engine.outputs
-        },  # fmt: skip
+        },
         "rules": [r.text() for r in blk.rules],
     }
     return yaml.safe_dump(doc, sort_keys=False, width=100)

@@ -1,0 +1,69 @@
+"""The command line: the demo job, engine commands, and one-line errors with status 2."""
+
+import subprocess
+import sys
+
+import pytest
+
+from fuzzyacc.cli import main
+
+
+def run(*args, cwd=None):
+    return subprocess.run(
+        [sys.executable, "-m", "fuzzyacc.cli", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        check=False,
+    )
+
+
+def test_demo_prints_surface_and_writes_plot(tmp_path):
+    proc = run("demo", "--out", str(tmp_path / "out"), "--points", "11")
+    assert proc.returncode == 0, proc.stderr
+    assert "Kp  (rows Vr, columns E2)" in proc.stdout
+    assert (tmp_path / "out" / "surface_fc-paper.png").stat().st_size > 10_000
+
+
+def test_eval_prints_outputs(capsys):
+    assert main(["fuzzy", "eval", "fc-paper", "--input", "E2=0", "--input", "Vr=0"]) == 0
+    out = capsys.readouterr().out
+    assert "Kp = -1\n" in out and "Ki = -2\n" in out and "Kd = 0\n" in out
+
+
+def test_convert_fis_to_fll_and_back(tmp_path, capsys):
+    src = __import__("pathlib").Path(__file__).parent / "fuzzy" / "data" / "tipper.fis"
+    assert main(["fuzzy", "convert", str(src), str(tmp_path / "t.fll")]) == 0
+    assert (
+        main(
+            ["fuzzy", "eval", str(tmp_path / "t.fll"), "--input", "service=5", "--input", "food=5"]
+        )
+        == 0
+    )
+    assert "tip = 15\n" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["fuzzy", "eval", "no-such-engine"], "no built-in engine"),
+        (["fuzzy", "eval", "missing.fll"], "missing.fll: no such file"),
+        (["fuzzy", "eval", "fc-paper", "--input", "E2"], "expected NAME=VALUE"),
+        (["fuzzy", "eval", "fc-paper", "--input", "E2=x", "--input", "Vr=0"], "not a number"),
+        (["fuzzy", "eval", "fc-paper", "--input", "E2=nan", "--input", "Vr=0"], "has NaN"),
+        (["fuzzy", "surface", "fc-paper", "--resolution", "-4"], "must be >= 1"),
+    ],
+)
+def test_bad_input_gives_one_line_and_status_2(args, message, tmp_path):
+    proc = run(*args, cwd=tmp_path)
+    assert proc.returncode == 2
+    assert message in proc.stderr
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+
+
+def test_bad_engine_file_one_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("inputs: {a: {range: [0, 1], terms: {x: [trimf, 0, 1]}}}\noutputs: {}\n")
+    proc = run("fuzzy", "surface", str(bad), "--out", str(tmp_path / "o"))
+    assert proc.returncode == 2 and "bad.yaml: inputs.a.terms.x: trimf takes 3" in proc.stderr
+    assert not (tmp_path / "o").exists()  # nothing half-written
