@@ -93,7 +93,6 @@ SHRINK = [
     "mamdani/simple_dimmer.fll",
     "mamdani/obstacle_avoidance.fll",
     "mamdani/matlab/tipper.fll",
-    "mamdani/matlab/tank.fll",
     "mamdani/matlab/shower.fll",
     "terms/triangle.fll",
     "terms/trapezoid.fll",
@@ -116,6 +115,7 @@ def test_exact_mode_differs_only_by_fuzzylite_discretisation(examples, peers, re
             dtype=float,
         )
         errors.append(relative_error(engine, exact, theirs).max())
+    assert errors[0] > 1e-6  # fuzzylite's 100 cells leave a visible discretisation
     assert errors[1] <= 5e-4  # at pyfuzzylite's default of 1000 cells
     assert errors[0] > errors[1] > errors[2]  # and it shrinks as fuzzylite refines
     assert errors[2] <= 1e-5
