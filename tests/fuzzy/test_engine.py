@@ -182,6 +182,9 @@ def test_lock_previous_then_default_then_lock_range():
     e.reset()
     assert math.isnan(e(np.array([[0.1]]))[0, 0])
     assert output_engine(default=0.25)(np.array([[0.1]]))[0, 0] == 0.25
+    both = output_engine(default=0.25, lock_previous=True)
+    assert both.plan is not None
+    np.testing.assert_allclose(both(np.array([[0.1], [0.9], [0.1]]))[:, 0], [0.25, 0.5, 0.5])
 
 
 def test_engine_validation_messages():

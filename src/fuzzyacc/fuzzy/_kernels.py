@@ -310,11 +310,15 @@ def _fast_eval(
     aidx,
     an,
     ts_coef,
+    defaults,
     cmax,
     nchunks,
     out,
 ):
     """Whole-engine evaluation for flat rule bases with piecewise-linear inputs.
+
+    Outputs no rule fired for take ``defaults`` (NaN for none). Returns the number of rows
+    with a NaN or infinite input (their outputs are meaningless; the caller raises).
 
     Sparse rules (AND rules whose first proposition has no hedge, and whose consequents
     have none) are skipped as soon as a factor is zero: they cannot contribute. All other
@@ -329,6 +333,7 @@ def _fast_eval(
     n_out = o_kind.shape[0]
     tmax = la.shape[2]
     chunk = (nb_ + nchunks - 1) // nchunks
+    bad = 0
     for ch in nb.prange(nchunks):
         mu = np.empty(n_it)
         xv = np.empty(n_in)
@@ -344,8 +349,10 @@ def _fast_eval(
         ex = np.empty(cmax * bp.shape[1])
         ef = np.empty(cmax * bp.shape[1])
         for b in range(ch * chunk, min(nb_, (ch + 1) * chunk)):
+            finite = True
             for v in range(n_in):
                 xi = x[b, v]
+                finite = finite and math.isfinite(xi)
                 if clamp[v]:
                     xi = min(max(xi, in_lo[v]), in_hi[v])
                 xv[v] = xi
@@ -436,6 +443,12 @@ def _fast_eval(
                     num += lev[o, t] * z
                     den += lev[o, t]
                 out[b, o] = num / den if o_method[o] == WAVG else num
+            for o in range(n_out):
+                if out[b, o] != out[b, o]:  # NaN: no rule fired
+                    out[b, o] = defaults[o]
+            if not finite:
+                bad += 1
+    return bad
 
 
 def _renamed(func, name):

@@ -42,15 +42,16 @@ class Plan:
         self.cmax = cmax
         self._argv = tuple(args.values())
 
-    def run(self, x: np.ndarray) -> np.ndarray:
+    def run(self, x: np.ndarray) -> tuple[np.ndarray, int]:
+        """Outputs (defaults applied) and the number of rows with a non-finite input."""
         x = np.ascontiguousarray(x, dtype=np.float64)
         out = np.empty((x.shape[0], self.n_out))
         if x.shape[0] >= _PARALLEL_FROM:
             nchunks = min(x.shape[0], 8 * numba.get_num_threads())
-            K.fast_eval_parallel(x, *self._argv, self.cmax, nchunks, out)
+            bad = K.fast_eval_parallel(x, *self._argv, self.cmax, nchunks, out)
         else:
-            K.fast_eval_serial(x, *self._argv, self.cmax, 1, out)
-        return out
+            bad = K.fast_eval_serial(x, *self._argv, self.cmax, 1, out)
+        return out, bad
 
 
 def _rule_connective(rule, block):
@@ -216,5 +217,7 @@ def build_plan(engine: Engine) -> Plan | None:
         aidx=aidx,
         an=an,
         ts_coef=ts_coef,
+        # lock_previous comes before the default (fuzzylite's order): left to the engine
+        defaults=np.array([np.nan if o.lock_previous else o.default for o in engine.outputs]),
     )
     return Plan(args, n_out, cmax)

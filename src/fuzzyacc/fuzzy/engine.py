@@ -59,6 +59,13 @@ class Engine:
                 self._geometry[out.name] = defuzz.PLGeometry(vertices, *out.range)
         self.plan: Plan | None = build_plan(self)
         self._previous = {o.name: math.nan for o in self.outputs}
+        # output post-processing, prepared once: the single-sample path is hot
+        self._lock_previous = [k for k, o in enumerate(self.outputs) if o.lock_previous]
+        self._defaults = np.array([o.default for o in self.outputs])
+        self._has_default = not np.isnan(self._defaults).all()
+        lo = np.array([o.range[0] if o.lock_range else -np.inf for o in self.outputs])
+        hi = np.array([o.range[1] if o.lock_range else np.inf for o in self.outputs])
+        self._lock_range = (lo, hi) if any(o.lock_range for o in self.outputs) else None
 
     # -- validation -------------------------------------------------------------------
     def _check(self) -> None:
@@ -166,35 +173,40 @@ class Engine:
         return {o.name: y[:, k].reshape(shape) for k, o in enumerate(self.outputs)}
 
     def _evaluate_flat(self, x: np.ndarray) -> np.ndarray:
-        bad = ~np.isfinite(x)
-        if bad.any():
-            col = int(np.nonzero(bad.any(axis=0))[0][0])
-            raise FuzzyError(
-                f"engine '{self.name}': input '{self.inputs[col].name}' has NaN or infinite values"
-            )
         if self.plan is not None:
-            y = self.plan.run(x)
-        else:
-            y = self._evaluate_numpy(x)
-        return self._finish(y)
+            y, bad = self.plan.run(x)  # defaults are applied in the kernel
+            if bad:
+                self._refuse_nonfinite(x)
+            return self._finish(y, defaults=False)
+        self._refuse_nonfinite(x)
+        return self._finish(self._evaluate_numpy(x))
 
-    def _finish(self, y: np.ndarray) -> np.ndarray:
+    def _refuse_nonfinite(self, x: np.ndarray) -> None:
+        ok = np.isfinite(x).all(axis=0)
+        if not ok.all():
+            name = self.inputs[int(np.nonzero(~ok)[0][0])].name
+            raise FuzzyError(f"engine '{self.name}': input '{name}' has NaN or infinite values")
+
+    def _finish(self, y: np.ndarray, defaults: bool = True) -> np.ndarray:
         """Apply lock_previous, default and lock_range, in fuzzylite's order."""
-        for k, out in enumerate(self.outputs):
+        for k in self._lock_previous:
             col = y[:, k]
-            if out.lock_previous:
-                prev = self._previous[out.name]
-                for i in range(col.size):  # sequential by nature: each row sees the last
-                    if math.isnan(col[i]):
-                        col[i] = prev
-                    else:
-                        prev = col[i]
-            if not math.isnan(out.default):
-                col[np.isnan(col)] = out.default
-            if out.lock_range:
-                np.clip(col, *out.range, out=col)
+            prev = self._previous[self.outputs[k].name]
+            for i in range(col.size):  # sequential by nature: each row sees the last
+                if math.isnan(col[i]):
+                    col[i] = prev
+                else:
+                    prev = col[i]
             if col.size:
-                self._previous[out.name] = float(col[-1])
+                self._previous[self.outputs[k].name] = float(col[-1])
+        if self._has_default and (defaults or self._lock_previous):
+            # after the kernel, only lock_previous outputs still need their default
+            mask = ~np.isnan(self._defaults)
+            if not defaults:
+                mask &= np.array([o.lock_previous for o in self.outputs])
+            np.copyto(y, self._defaults, where=np.isnan(y) & mask)
+        if self._lock_range is not None:
+            np.clip(y, self._lock_range[0], self._lock_range[1], out=y)
         return y
 
     # -- general numpy path -----------------------------------------------------------
