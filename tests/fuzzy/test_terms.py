@@ -115,7 +115,7 @@ PL_TERMS = [
 def test_vertices_reproduce_membership_everywhere_including_corners(term):
     xs, ys, left, right = term.vertices()
     probe = np.concatenate([X, xs, [-1e9, 1e9]])
-    fast = np.array([pl_membership(v, xs, ys, len(xs), left, right) for v in probe])
+    fast = np.array([pl_membership(v, xs[None], ys[None], 0, len(xs), left, right) for v in probe])
     np.testing.assert_allclose(fast, term(probe), atol=1e-15)
 
 

@@ -25,9 +25,11 @@ AND_MIN, AND_PROD, OR_MAX, OR_PROBOR = range(4)
 H_NOT, H_VERY, H_SOMEWHAT, H_EXTREMELY, H_SELDOM, H_ANY = range(6)
 
 _jit = nb.njit(cache=True, nogil=True, error_model="numpy")
+# small helpers are inlined at numba level: no call boundary in the inner loops
+_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 
-@_jit
+@_inline
 def _insertion_sort(v, n):
     for i in range(1, n):
         key = v[i]
@@ -38,7 +40,7 @@ def _insertion_sort(v, n):
         v[j + 1] = key
 
 
-@_jit
+@_inline
 def _add_root(cand, nc, a1, b1, a2, b2, lo, hi):
     """Append the crossing of lines (a1, b1) and (a2, b2) if it lies inside (lo, hi)."""
     da = a1 - a2
@@ -50,7 +52,7 @@ def _add_root(cand, nc, a1, b1, a2, b2, lo, hi):
     return nc
 
 
-@_jit
+@_inline
 def _piece(x, h, a, b, impl):
     y = a * x + b
     if impl == IMPL_MIN:
@@ -58,36 +60,38 @@ def _piece(x, h, a, b, impl):
     return h * y
 
 
-@_jit
-def envelope(lev, trm, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef):
+@_inline
+def envelope(lev, trm, o, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef):
     """Write the aggregated set of ``m`` activated pieces as a polyline into ``ex, ef``.
 
-    ``lev[i]`` is the activation degree of piece i and ``trm[i]`` its term; with maximum
-    aggregation the pieces are the terms themselves (``lev[t]`` for term t) and only the
-    terms active on an interval (``aidx[j, :an[j]]``) are visited. Returns the number of
+    ``lev[o, i]`` is the activation degree of piece i and ``trm[o, i]`` its term; with
+    maximum aggregation the pieces are the terms themselves (``lev[o, t]`` for term t) and
+    only the terms active on an interval (``aidx[o, j, :an[o, j]]``) are visited. The
+    geometry arrays carry the output index ``o`` first; indexing them in place (no
+    per-sample views) keeps reference counting out of the inner loop. Returns the number of
     points; consecutive points are joined by straight segments (zero width at a
     vertical edge).
     """
     n = 0
     for j in range(nbp - 1):
-        lo = bp[j]
-        hi = bp[j + 1]
+        lo = bp[o, j]
+        hi = bp[o, j + 1]
         k = 0
         if agg == AGG_MAX:
-            for q in range(an[j]):
-                t = aidx[j, q]
-                if lev[t] > 0.0:
-                    ph[k] = lev[t]
-                    pa[k] = la[j, t]
-                    pb[k] = lb[j, t]
+            for q in range(an[o, j]):
+                t = aidx[o, j, q]
+                if lev[o, t] > 0.0:
+                    ph[k] = lev[o, t]
+                    pa[k] = la[o, j, t]
+                    pb[k] = lb[o, j, t]
                     k += 1
         else:
             for i in range(m):
-                t = trm[i]
-                if lev[i] > 0.0 and act[j, t]:
-                    ph[k] = lev[i]
-                    pa[k] = la[j, t]
-                    pb[k] = lb[j, t]
+                t = trm[o, i]
+                if lev[o, i] > 0.0 and act[o, j, t]:
+                    ph[k] = lev[o, i]
+                    pa[k] = la[o, j, t]
+                    pb[k] = lb[o, j, t]
                     k += 1
         if k == 0:
             ex[n] = lo
@@ -137,7 +141,7 @@ def envelope(lev, trm, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, p
     return n
 
 
-@_jit
+@_inline
 def polyline_defuzzify(ex, ef, n, method):
     """Centroid, bisector or mean/smallest/largest of maximum of a polyline, exactly."""
     if method == CENTROID or method == BISECTOR:
@@ -204,21 +208,25 @@ def polyline_defuzzify(ex, ef, n, method):
 
 
 def _pl_defuzzify_batch(levels, trm, bp, la, lb, act, aidx, an, impl, agg, method, cmax):
-    """Exact defuzzification of a batch: ``levels`` (B, M) activation degrees."""
+    """Exact defuzzification of a batch: ``levels`` (B, M) activation degrees.
+
+    The geometry arrays carry a leading axis of length 1, as :func:`envelope` wants.
+    """
     nb_ = levels.shape[0]
     m = levels.shape[1]
     out = np.empty(nb_)
-    nbp = bp.shape[0]
+    nbp = bp.shape[1]
     cand = np.empty(cmax)
     ph = np.empty(m)
     pa = np.empty(m)
     pb = np.empty(m)
     ex = np.empty(cmax * (nbp - 1))
     ef = np.empty(cmax * (nbp - 1))
+    lev = np.empty((1, m))
     for b in range(nb_):
-        n = envelope(
-            levels[b], trm, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef
-        )
+        lev[0, :] = levels[b]
+        n = envelope(lev, trm, 0, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand,
+                     ph, pa, pb, ex, ef)  # fmt: skip
         out[b] = polyline_defuzzify(ex, ef, n, method)
     return out
 
@@ -226,30 +234,33 @@ def _pl_defuzzify_batch(levels, trm, bp, la, lb, act, aidx, an, impl, agg, metho
 pl_defuzzify_batch = _jit(_pl_defuzzify_batch)
 
 
-@_jit
-def pl_membership(x, xs, ys, n, left, right):
-    """Value of a piecewise-linear term at ``x``; the upper value at a vertical edge."""
-    if x < xs[0]:
+@_inline
+def pl_membership(x, xs, ys, g, n, left, right):
+    """Value at ``x`` of the piecewise-linear term in row ``g`` of ``xs, ys``.
+
+    The upper value at a vertical edge.
+    """
+    if x < xs[g, 0]:
         return left
-    if x > xs[n - 1]:
+    if x > xs[g, n - 1]:
         return right
     best = 0.0
     if n == 1:
-        return ys[0]
+        return ys[g, 0]
     for k in range(n - 1):
-        x0 = xs[k]
-        x1 = xs[k + 1]
+        x0 = xs[g, k]
+        x1 = xs[g, k + 1]
         if x0 <= x <= x1:
             if x1 > x0:
-                v = ys[k] + (ys[k + 1] - ys[k]) * (x - x0) / (x1 - x0)
+                v = ys[g, k] + (ys[g, k + 1] - ys[g, k]) * (x - x0) / (x1 - x0)
             else:
-                v = max(ys[k], ys[k + 1])
+                v = max(ys[g, k], ys[g, k + 1])
             if v > best:
                 best = v
     return best
 
 
-@_jit
+@_inline
 def apply_hedge(y, code):
     if code == H_NOT:
         return 1.0 - y
@@ -266,7 +277,7 @@ def apply_hedge(y, code):
     return y
 
 
-@_jit
+@_inline
 def _hedged(y, hedges, r, p):
     if hedges[r, p, 0] < 0:  # hedges are packed from the front: none here
         return y
@@ -358,7 +369,7 @@ def _fast_eval(
                 xv[v] = xi
             for g in range(n_it):
                 mu[g] = pl_membership(
-                    xv[it_var[g]], it_x[g], it_y[g], it_n[g], it_left[g], it_right[g]
+                    xv[it_var[g]], it_x, it_y, g, it_n[g], it_left[g], it_right[g]
                 )
             nf = 0
             for r in range(n_rules):
@@ -413,25 +424,9 @@ def _fast_eval(
             for o in range(n_out):
                 if o_kind[o] == 0:
                     n = envelope(
-                        lev[o],
-                        trm[o],
-                        cnt[o],
-                        bp[o],
-                        nbp[o],
-                        la[o],
-                        lb[o],
-                        act[o],
-                        aidx[o],
-                        an[o],
-                        o_impl[o],
-                        o_agg[o],
-                        cand,
-                        ph,
-                        pa,
-                        pb,
-                        ex,
-                        ef,
-                    )
+                        lev, trm, o, cnt[o], bp, nbp[o], la, lb, act, aidx, an, o_impl[o],
+                        o_agg[o], cand, ph, pa, pb, ex, ef,
+                    )  # fmt: skip
                     out[b, o] = polyline_defuzzify(ex, ef, n, o_method[o])
                     continue
                 num = 0.0
