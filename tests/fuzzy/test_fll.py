@@ -90,3 +90,11 @@ def test_binary_file_is_refused(tmp_path):
     p.write_bytes(bytes(range(256)))
     with pytest.raises(FormatError, match="not a text file"):
         fll.read(p)
+
+
+def test_oversized_file_is_refused_before_reading(tmp_path):
+    p = tmp_path / "huge.fll"
+    with open(p, "wb") as f:
+        f.truncate(50 * 1024 * 1024)  # 50 MiB, sparse: nothing is written
+    with pytest.raises(FormatError, match="huge.fll: file is 50 MiB"):
+        fll.read(p)

@@ -16,9 +16,9 @@ from __future__ import annotations
 
 import math
 import re
-from pathlib import Path
 
 from . import mf
+from ._files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .rules import Proposition, Rule
@@ -228,9 +228,5 @@ def _rule(line: str, no: int, inputs, outputs, path) -> Rule:
 
 def read(path, resolution: int | None = None) -> Engine:
     """Read a .fis file (see :func:`loads`)."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise FormatError(path, None, "not a text file (UTF-8)") from None
+    text = read_text(path)
     return loads(text, path, resolution)

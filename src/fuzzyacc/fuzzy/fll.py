@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from ._files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .terms import Term, make_term
@@ -126,11 +127,7 @@ def loads(text: str, path="<string>", resolution: int | str | None = None) -> En
 
 def read(path, resolution: int | str | None = None) -> Engine:
     """Read an FLL file (see :func:`loads`)."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise FormatError(path, None, "not a text file (UTF-8)") from None
+    text = read_text(path)
     return loads(text, path, resolution)
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 import yaml
 
 from . import mf
+from ._files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .rules import Connective, Proposition, Rule, parse_rule
@@ -237,11 +238,7 @@ def loads(text: str, path="<string>") -> Engine:
 
 def read(path) -> Engine:
     """Read a fuzzyacc engine file (YAML)."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise FormatError(path, None, "not a text file (UTF-8)") from None
+    text = read_text(path)
     return loads(text, path)
 
 
