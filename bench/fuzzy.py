@@ -11,11 +11,11 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
+from _fuzzy_peers import best  # the same timing rule for us and the peers
 from fuzzyacc.fuzzy.io import builtin_engine
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,25 +29,16 @@ def ensure_peers() -> None:
         subprocess.run(["make", "-C", str(ROOT), "peers"], check=True)
 
 
-def best_of(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
-
-
 def ours(engine, x: np.ndarray) -> dict:
     engine(x[:10])  # compile / load the kernels
-    batch_s = best_of(lambda: engine(x), 7)
+    batch_s = best(lambda: engine(x), 7)
     one = x[:1].copy()
 
     def singles():
         for _ in range(SINGLE_CALLS):
             engine(one)
 
-    single_s = best_of(singles, 3)
+    single_s = best(singles, 3)
     return {"batch_evals_per_s": BATCH / batch_s, "single_call_us": single_s / SINGLE_CALLS * 1e6}
 
 
