@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .fuzzy.errors import FuzzyError
+from .errors import FuzzyaccError
 from .fuzzy.io import builtin_engine, load_engine, save_engine
 from .fuzzy.surface import control_surface
 
@@ -139,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
         args.func(args)
     except BrokenPipeError:  # output piped into a reader that stopped early
         return 0
-    except (UserError, FuzzyError, OSError) as err:
+    except (UserError, FuzzyaccError, OSError) as err:
         print(f"fuzzyacc: error: {err}", file=sys.stderr)
         return 2
     return 0

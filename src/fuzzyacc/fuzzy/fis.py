@@ -18,7 +18,7 @@ import math
 import re
 
 from . import mf
-from ._files import read_text
+from ..files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .rules import Proposition, Rule
@@ -228,5 +228,5 @@ def _rule(line: str, no: int, inputs, outputs, path) -> Rule:
 
 def read(path, resolution: int | None = None) -> Engine:
     """Read a .fis file (see :func:`loads`)."""
-    text = read_text(path)
+    text = read_text(path, FormatError)
     return loads(text, path, resolution)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ._files import read_text
+from ..files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .terms import Term, make_term
@@ -127,7 +127,7 @@ def loads(text: str, path="<string>", resolution: int | str | None = None) -> En
 
 def read(path, resolution: int | str | None = None) -> Engine:
     """Read an FLL file (see :func:`loads`)."""
-    text = read_text(path)
+    text = read_text(path, FormatError)
     return loads(text, path, resolution)
 
 

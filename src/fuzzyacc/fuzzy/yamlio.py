@@ -15,7 +15,7 @@ from pathlib import Path
 import yaml
 
 from . import mf
-from ._files import read_text
+from ..files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .rules import Connective, Proposition, Rule, parse_rule
@@ -238,7 +238,7 @@ def loads(text: str, path="<string>") -> Engine:
 
 def read(path) -> Engine:
     """Read a fuzzyacc engine file (YAML)."""
-    text = read_text(path)
+    text = read_text(path, FormatError)
     return loads(text, path)
 
 
