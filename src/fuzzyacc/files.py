@@ -18,9 +18,7 @@ def read_text(path, error=FormatError) -> str:
     except OSError as err:
         raise error(path, None, err.strerror or "cannot be read") from None
     if size > MAX_BYTES:
-        raise error(
-            path, None, f"file is {size / 2**20:.0f} MiB, more than this reader takes"
-        )
+        raise error(path, None, f"file is {size / 2**20:.0f} MiB, more than this reader takes")
     try:
         return path.read_bytes().decode("utf-8")
     except UnicodeDecodeError:

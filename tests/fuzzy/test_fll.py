@@ -96,5 +96,5 @@ def test_oversized_file_is_refused_before_reading(tmp_path):
     p = tmp_path / "huge.fll"
     with open(p, "wb") as f:
         f.truncate(50 * 1024 * 1024)  # 50 MiB, sparse: nothing is written
-    with pytest.raises(FormatError, match="huge.fll: file is 50 MiB"):
+    with pytest.raises(FormatError, match=r"huge\.fll: file is 50 MiB"):
         fll.read(p)

@@ -17,7 +17,11 @@ from _fuzzy_peers import pyfuzzylite, skfuzzy
 job = json.load(sys.stdin)
 x = np.asarray(job["inputs"], dtype=float)
 one = skfuzzy(job["rules"], job["skfuzzy_points"])
-print(json.dumps({
-    "pyfuzzylite": pyfuzzylite(job["rules"])(x).tolist(),
-    "skfuzzy": [one(a, b) for a, b in x],
-}))  # fmt: skip
+print(
+    json.dumps(
+        {
+            "pyfuzzylite": pyfuzzylite(job["rules"])(x).tolist(),
+            "skfuzzy": [one(a, b) for a, b in x],
+        }
+    )
+)

@@ -225,8 +225,9 @@ def _pl_defuzzify_batch(levels, trm, bp, la, lb, act, aidx, an, impl, agg, metho
     lev = np.empty((1, m))
     for b in range(nb_):
         lev[0, :] = levels[b]
-        n = envelope(lev, trm, 0, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand,
-                     ph, pa, pb, ex, ef)  # fmt: skip
+        n = envelope(
+            lev, trm, 0, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef
+        )
         out[b] = polyline_defuzzify(ex, ef, n, method)
     return out
 
@@ -424,9 +425,26 @@ def _fast_eval(
             for o in range(n_out):
                 if o_kind[o] == 0:
                     n = envelope(
-                        lev, trm, o, cnt[o], bp, nbp[o], la, lb, act, aidx, an, o_impl[o],
-                        o_agg[o], cand, ph, pa, pb, ex, ef,
-                    )  # fmt: skip
+                        lev,
+                        trm,
+                        o,
+                        cnt[o],
+                        bp,
+                        nbp[o],
+                        la,
+                        lb,
+                        act,
+                        aidx,
+                        an,
+                        o_impl[o],
+                        o_agg[o],
+                        cand,
+                        ph,
+                        pa,
+                        pb,
+                        ex,
+                        ef,
+                    )
                     out[b, o] = polyline_defuzzify(ex, ef, n, o_method[o])
                     continue
                 num = 0.0

@@ -17,8 +17,8 @@ from __future__ import annotations
 import math
 import re
 
-from . import mf
 from ..files import read_text
+from . import mf
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .rules import Proposition, Rule

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import yaml
 
-from . import mf
 from ..files import read_text
+from . import mf
 from .engine import Engine
 from .errors import FormatError, FuzzyError
 from .rules import Connective, Proposition, Rule, parse_rule

@@ -4,5 +4,13 @@ model (the lower controller). No knowledge of ACC controllers. See ``docs/vehicl
 from .model import CHANNELS, DEFAULT_DT, Run, Vehicle, VehicleState
 from .params import VehicleParams, load_vehicle, parse_vehicle
 
-__all__ = ["CHANNELS", "DEFAULT_DT", "Run", "Vehicle", "VehicleParams", "VehicleState",
-           "load_vehicle", "parse_vehicle"]  # fmt: skip
+__all__ = [
+    "CHANNELS",
+    "DEFAULT_DT",
+    "Run",
+    "Vehicle",
+    "VehicleParams",
+    "VehicleState",
+    "load_vehicle",
+    "parse_vehicle",
+]

@@ -15,22 +15,68 @@ from __future__ import annotations
 import numba as nb
 
 from ._plant import (
-    P_CD_A, P_CRR, P_FD, P_FD_EFF, P_G, P_IDLE, P_JE, P_KF, P_KR, P_MASS, P_PMAX, P_R,
-    P_REAR_RATIO, P_RHO, RPM, S_A, S_V, S_WE, I_GEAR, I_LOCKED, V_ROLL, converter,
-    driveline_mass, interp, smooth_sign,
-)  # fmt: skip
+    I_GEAR,
+    I_LOCKED,
+    P_CD_A,
+    P_CRR,
+    P_FD,
+    P_FD_EFF,
+    P_G,
+    P_IDLE,
+    P_IDLE_GAIN,
+    P_IDLE_MAX,
+    P_JE,
+    P_KF,
+    P_KR,
+    P_MASS,
+    P_PMAX,
+    P_R,
+    P_REAR_RATIO,
+    P_RHO,
+    RPM,
+    S_A,
+    S_V,
+    S_WE,
+    V_ROLL,
+    converter,
+    drag_torque,
+    driveline_mass,
+    engine_torque,
+    interp,
+    smooth_sign,
+)
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
 
 # controller state columns
 C_INTEG, C_BRAKING, C_N = range(3)
 # controller settings
-L_BAND, L_KI, L_ILIM, L_N = range(4)
+L_BAND, L_KI, L_ILIM, L_KP, L_N = range(5)
 
 
 @_fn
-def lower_step(b, a_des, C, S, I, dt, lv, pv, eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr,
-               g_ratio, g_inertia, g_eff):  # fmt: skip
+def lower_step(
+    b,
+    a_des,
+    C,
+    S,
+    I,
+    dt,
+    lv,
+    pv,
+    eng_x,
+    eng_full,
+    ct_x,
+    ct_y,
+    tc_sr,
+    tc_cap,
+    tc_tr,
+    g_ratio,
+    g_inertia,
+    g_eff,
+    coast_wt,
+    coast_t,
+):
     """Throttle (0..1) and brake pressure command (MPa) for car ``b`` to follow ``a_des``."""
     v = S[b, S_V]
     gear = I[b, I_GEAR]
@@ -39,7 +85,7 @@ def lower_step(b, a_des, C, S, I, dt, lv, pv, eng_x, eng_full, ct_x, ct_y, tc_sr
     integ = C[b, C_INTEG] + lv[L_KI] * (a_des - S[b, S_A]) * dt
     integ = min(max(integ, -lv[L_ILIM]), lv[L_ILIM])
     C[b, C_INTEG] = integ
-    a_cmd = a_des + integ
+    a_cmd = a_des + integ + lv[L_KP] * (a_des - S[b, S_A])
 
     m_eff = driveline_mass(gear, locked, pv, g_ratio, g_inertia)
     f_road = pv[P_CRR] * pv[P_MASS] * pv[P_G] * smooth_sign(v / V_ROLL) + (
@@ -49,12 +95,15 @@ def lower_step(b, a_des, C, S, I, dt, lv, pv, eng_x, eng_full, ct_x, ct_y, tc_sr
     eff = g_eff[gear - 1] * pv[P_FD_EFF]
     wt = v / pv[P_R] * ratio
     we = S[b, S_WE]
-    # coasting (closed throttle) drive force at this state: engine drag when locked, the
-    # converter with the engine at idle otherwise
+    # coasting (closed throttle) drive torque at this state: engine drag when locked; with
+    # the converter open, the settled coasting torque tabulated at load (coast_t) but never
+    # counting on engine braking: through an open converter it is slow to build and hard
+    # to dose, so decelerations beyond the creep are left to the brakes
     if locked:
         t_coast = interp(wt, ct_x, ct_y)
     else:
-        _, t_coast, _ = converter(pv[P_IDLE] * RPM, wt, tc_sr, tc_cap, tc_tr)
+        t_coast = max(interp(wt, coast_wt, coast_t), 0.0)
+    t_coast -= drag_torque(wt, pv)
     t_coast_axle = t_coast * ratio * (eff if t_coast >= 0.0 else 1.0 / eff)
     a_coast = (t_coast_axle / pv[P_R] - f_road) / m_eff
 
@@ -70,7 +119,7 @@ def lower_step(b, a_des, C, S, I, dt, lv, pv, eng_x, eng_full, ct_x, ct_y, tc_sr
         return 0.0, min(f_brake / gain, pv[P_PMAX])
 
     t_axle = (m_eff * a_cmd + f_road) * pv[P_R]
-    t_in = t_axle / ratio / (eff if t_axle >= 0.0 else 1.0 / eff)
+    t_in = t_axle / ratio / (eff if t_axle >= 0.0 else 1.0 / eff) + drag_torque(wt, pv)
     if locked:
         t_engine = t_in + pv[P_JE] * a_cmd / pv[P_R] * ratio
     else:
@@ -85,3 +134,23 @@ def lower_step(b, a_des, C, S, I, dt, lv, pv, eng_x, eng_full, ct_x, ct_y, tc_sr
     full = interp(we, eng_x, eng_full)
     throttle = (t_engine - closed) / (full - closed)
     return min(max(throttle, 0.0), 1.0), 0.0
+
+
+@_fn
+def coast_torque(wt, pv, eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr):
+    """Turbine torque (N m) of the open converter once the engine has settled with the
+    throttle closed (idle governor active): the engine speed where engine torque equals
+    pump torque, found by bisection."""
+    lo = 1.0
+    hi = max(2.0 * wt, 4.0 * pv[P_IDLE] * RPM)
+    for _ in range(60):
+        we = 0.5 * (lo + hi)
+        rpm = we / RPM
+        th = min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - rpm), 0.0), pv[P_IDLE_MAX])
+        tp, _, _ = converter(we, wt, tc_sr, tc_cap, tc_tr)
+        if engine_torque(we, th, eng_x, eng_full, ct_x, ct_y) > tp:
+            lo = we
+        else:
+            hi = we
+    _, tt, _ = converter(0.5 * (lo + hi), wt, tc_sr, tc_cap, tc_tr)
+    return tt

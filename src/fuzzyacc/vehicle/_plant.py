@@ -26,14 +26,69 @@ S_V, S_X, S_WE, S_SHIFT_T, S_SINCE_SHIFT, S_P, S_A, S_TH, S_KAPPA, S_LOCK, S_N =
 # integer state columns
 I_GEAR, I_SHIFT_FROM, I_SHIFT_TO, I_LOCKED, I_QIDX, I_N = range(6)
 # output columns, written every step
-(O_A, O_F_TYRE, O_F_DRIVE, O_F_BRAKE, O_F_ROLL, O_F_AERO, O_F_GRADE, O_T_ENGINE, O_THROTTLE,
- O_SLIP, O_W_TURBINE, O_F_WHEELS, O_M_EFF, O_N) = range(14)  # fmt: skip
+(
+    O_A,
+    O_F_TYRE,
+    O_F_DRIVE,
+    O_F_BRAKE,
+    O_F_ROLL,
+    O_F_AERO,
+    O_F_GRADE,
+    O_T_ENGINE,
+    O_THROTTLE,
+    O_SLIP,
+    O_W_TURBINE,
+    O_F_WHEELS,
+    O_M_EFF,
+    O_N,
+) = range(14)
 # scalar parameters
-(P_MASS, P_LF, P_LR, P_H, P_RWD, P_CD_A, P_CRR, P_MU, P_RHO, P_G, P_R, P_JW, P_JE, P_IDLE,
- P_IDLE_GAIN, P_IDLE_MAX, P_LIMIT, P_LOCK_SR, P_LOCK_MIN, P_LOCK_REL, P_FD, P_FD_EFF,
- P_SHIFT_T, P_DIP, P_MIN_SHIFT, P_TAU_B, P_DEAD_B, P_PMAX, P_REAR_RATIO, P_KF, P_KR,
- P_NGEARS, P_TAU_E, P_DRAG0, P_DRAG1, P_SLIP, P_LIMIT_BAND, P_LOCK_T, P_LOCK_CAP,
- P_GAIN_B, P_GAIN_E, P_GAIN_K, P_DT, P_N) = range(44)  # fmt: skip
+(
+    P_MASS,
+    P_LF,
+    P_LR,
+    P_H,
+    P_RWD,
+    P_CD_A,
+    P_CRR,
+    P_MU,
+    P_RHO,
+    P_G,
+    P_R,
+    P_JW,
+    P_JE,
+    P_IDLE,
+    P_IDLE_GAIN,
+    P_IDLE_MAX,
+    P_LIMIT,
+    P_LOCK_SR,
+    P_LOCK_MIN,
+    P_LOCK_REL,
+    P_FD,
+    P_FD_EFF,
+    P_SHIFT_T,
+    P_DIP,
+    P_MIN_SHIFT,
+    P_TAU_B,
+    P_DEAD_B,
+    P_PMAX,
+    P_REAR_RATIO,
+    P_KF,
+    P_KR,
+    P_NGEARS,
+    P_TAU_E,
+    P_DRAG0,
+    P_DRAG1,
+    P_SLIP,
+    P_LIMIT_BAND,
+    P_LOCK_T,
+    P_LOCK_CAP,
+    P_GAIN_B,
+    P_GAIN_E,
+    P_GAIN_K,
+    P_DT,
+    P_N,
+) = range(44)
 V_ROLL = 0.1  # m/s: rolling resistance fades in below this speed (smooth sign)
 V_STOP = 1e-3  # m/s: below this the car is at a standstill
 LOCK_SLIP = 2.0  # rad/s: the lock-up clutch's friction is smoothed over this slip
@@ -192,6 +247,12 @@ def smooth_sign(x):
 
 
 @_jit
+def drag_torque(wt, pv):
+    """Drag (N m) of the gearbox's pump and spinning parts at input speed wt (rad/s)."""
+    return (pv[P_DRAG0] + pv[P_DRAG1] * wt / RPM / 1000.0) * smooth_sign(wt)
+
+
+@_jit
 def road_loads(v, grade, pv):
     """Rolling, aerodynamic and grade resistance (N) at speed v (m/s) on a grade, and the
     cosine of the grade angle."""
@@ -211,9 +272,33 @@ def driveline_mass(gear, locked, pv, g_ratio, g_inertia):
 
 
 @_fn
-def plant_step(b, S, I, Q, O, throttle, p_cmd, grade, mu_scale, dt, pv, eng_x, eng_full,
-               ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff, lock_gear, sch_thr,
-               sch_up, sch_down):  # fmt: skip
+def plant_step(
+    b,
+    S,
+    I,
+    Q,
+    O,
+    throttle,
+    p_cmd,
+    grade,
+    mu_scale,
+    dt,
+    pv,
+    eng_x,
+    eng_full,
+    ct_x,
+    ct_y,
+    tc_sr,
+    tc_cap,
+    tc_tr,
+    g_ratio,
+    g_inertia,
+    g_eff,
+    lock_gear,
+    sch_thr,
+    sch_up,
+    sch_down,
+):
     """Advance car ``b`` by ``dt`` under pedal ``throttle`` (0..1) and brake pressure
     command ``p_cmd`` (MPa), on ``grade`` (rise over run) with adhesion ``mu_scale`` times
     the road's."""
@@ -242,9 +327,14 @@ def plant_step(b, S, I, Q, O, throttle, p_cmd, grade, mu_scale, dt, pv, eng_x, e
     # lock-up clutch: commanded closed by the rules below, its capacity ramps up over the
     # engagement time while it slips, and it locks rigidly once the slip is gone; it
     # opens at once
-    closing = (not shifting and lock_gear[gear - 1] != 0 and wt >= pv[P_LOCK_REL] * RPM
-               and (S[b, S_LOCK] > 0.0 or (wt >= pv[P_LOCK_MIN] * RPM
-                                           and wt >= pv[P_LOCK_SR] * S[b, S_WE])))  # fmt: skip
+    closing = (
+        not shifting
+        and lock_gear[gear - 1] != 0
+        and wt >= pv[P_LOCK_REL] * RPM
+        and (
+            S[b, S_LOCK] > 0.0 or (wt >= pv[P_LOCK_MIN] * RPM and wt >= pv[P_LOCK_SR] * S[b, S_WE])
+        )
+    )
     if closing:
         S[b, S_LOCK] = min(S[b, S_LOCK] + dt / pv[P_LOCK_T], 1.0)
     else:
@@ -286,8 +376,7 @@ def plant_step(b, S, I, Q, O, throttle, p_cmd, grade, mu_scale, dt, pv, eng_x, e
 
     # gearbox and final drive: drag of pump and spinning parts at the input (it opposes
     # the turbine's rotation), then efficiency in the direction of power flow
-    drag = (pv[P_DRAG0] + pv[P_DRAG1] * wt / RPM / 1000.0) * smooth_sign(wt)
-    t_in = t_turbine * dip - drag
+    t_in = t_turbine * dip - drag_torque(wt, pv)
     eff = g_eff[gear - 1] * pv[P_FD_EFF]
     t_axle = t_in * ratio * (eff if t_in >= 0.0 else 1.0 / eff)
     f_drive = t_axle / pv[P_R]
@@ -324,7 +413,7 @@ def plant_step(b, S, I, Q, O, throttle, p_cmd, grade, mu_scale, dt, pv, eng_x, e
         push = min(max(f_drive, -mu * n_driven), mu * n_driven) - f_grade
         hold = min(f_bf, mu * n_front) + min(f_br, mu * n_rear)
         if push <= hold:
-            a = 0.0
+            a = -v / dt  # settles exactly at rest (v is below V_STOP)
             f_tyre = f_grade  # what the road returns
         else:
             a = (push - hold) / m_eff
@@ -348,6 +437,8 @@ def plant_step(b, S, I, Q, O, throttle, p_cmd, grade, mu_scale, dt, pv, eng_x, e
     O[b, O_THROTTLE] = th
     O[b, O_SLIP] = slip
     O[b, O_W_TURBINE] = wt
-    # force delivered to body and wheels: tyre force plus the wheels' own inertia load
-    O[b, O_F_WHEELS] = f_tyre + 4.0 * pv[P_JW] / (pv[P_R] * pv[P_R]) * a
+    # force the driveline delivers at the wheels: the drive force net of what accelerates
+    # the gearbox (and the engine when locked); it moves the body and spins the wheels
+    wheels_body = pv[P_MASS] + 4.0 * pv[P_JW] / (pv[P_R] * pv[P_R])
+    O[b, O_F_WHEELS] = f_tyre - (m_eff - wheels_body) * a
     O[b, O_M_EFF] = m_eff

@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
+from ..units import ms_to_kmh
 from . import _lower as L
 from . import _plant as K
-from ..units import ms_to_kmh
 from .params import VehicleParams, load_vehicle
 
 #: Plant integration step (s). docs/vehicle.md shows the convergence that justifies it.
@@ -26,13 +26,28 @@ DEFAULT_DT = 0.0025
 
 #: Recorded channels: name -> (column in the output array or state, unit).
 CHANNELS = {
-    "speed": "m/s", "position": "m", "acceleration": "m/s^2", "engine_speed": "rpm",
-    "gear": "-", "converter_slip": "-", "locked": "-", "throttle": "-",
-    "brake_pressure": "MPa", "engine_torque": "N m", "tyre_force": "N", "drive_force": "N",
-    "brake_force": "N", "rolling_resistance": "N", "aero_drag": "N", "grade_force": "N",
-    "wheel_force": "N", "turbine_speed": "rpm", "throttle_command": "-",
-    "brake_command": "MPa", "a_des": "m/s^2",
-}  # fmt: skip
+    "speed": "m/s",
+    "position": "m",
+    "acceleration": "m/s^2",
+    "engine_speed": "rpm",
+    "gear": "-",
+    "converter_slip": "-",
+    "locked": "-",
+    "throttle": "-",
+    "brake_pressure": "MPa",
+    "engine_torque": "N m",
+    "tyre_force": "N",
+    "drive_force": "N",
+    "brake_force": "N",
+    "rolling_resistance": "N",
+    "aero_drag": "N",
+    "grade_force": "N",
+    "wheel_force": "N",
+    "turbine_speed": "rpm",
+    "throttle_command": "-",
+    "brake_command": "MPa",
+    "a_des": "m/s^2",
+}
 N_CH = len(CHANNELS)
 
 
@@ -100,6 +115,11 @@ class Vehicle:
     def __init__(self, params: VehicleParams | str = "c-class-hatchback"):
         self.params = load_vehicle(params) if isinstance(params, str) else params
         self.pv, self.maps, self.lv = _pack(self.params)
+        # settled coasting torque of the open converter against turbine speed, for the
+        # lower controller's drive/brake switch
+        wt = np.linspace(0.0, 1000.0, 501)
+        ct = np.array([L.coast_torque(w, self.pv, *self.maps[:7]) for w in wt])
+        self.coast = (wt, ct)
 
     @property
     def n_gears(self) -> int:
@@ -114,16 +134,42 @@ class Vehicle:
         pv[K.P_GAIN_K] = 1.0 - np.exp(-dt / K.SLIP_LAG)
         return pv
 
+    def full_load_acceleration(self, speed, gear) -> np.ndarray:
+        """Acceleration (m/s²) full throttle gives at ``speed`` (m/s) in ``gear`` with the
+        converter locked, on a level road: what a demand can be held to."""
+        p = self.params
+        tr, eng = p.transmission, p.engine
+        v = np.asarray(speed, dtype=float)
+        g = np.asarray(gear, dtype=int)
+        ratio = np.asarray(tr.ratios)[g - 1] * tr.final_drive
+        wt = v / p.wheels.rolling_radius * ratio
+        rpm = np.clip(wt / K.RPM, eng.speed_rpm[0], eng.limiter_rpm)
+        torque = np.interp(rpm, eng.speed_rpm, eng.full_load) - (
+            tr.drag_torque[0] + tr.drag_torque[1] * rpm / 1000.0
+        )
+        eff = np.asarray(tr.efficiencies)[g - 1] * tr.final_drive_efficiency
+        road = p.body.rolling_resistance * p.body.mass * p.road.gravity + 0.5 * (
+            p.road.air_density * p.body.drag_coefficient * p.body.frontal_area * v**2
+        )
+        m_eff = (
+            p.body.mass
+            + 4 * p.wheels.spin_inertia / p.wheels.rolling_radius**2
+            + (np.asarray(tr.inertias)[g - 1] + eng.inertia)
+            * (ratio / p.wheels.rolling_radius) ** 2
+        )
+        return (torque * ratio * eff / p.wheels.rolling_radius - road) / m_eff
+
     # -- state ------------------------------------------------------------------------
-    def initial_state(self, batch: int = 1, speed=0.0, dt: float = DEFAULT_DT,
-                      brake_pressure=0.0) -> VehicleState:  # fmt: skip
+    def initial_state(
+        self, batch: int = 1, speed=0.0, dt: float = DEFAULT_DT, brake_pressure=0.0
+    ) -> VehicleState:
         """Cars rolling at ``speed`` (m/s) in the gear the schedule holds at light throttle,
         lock-up closed where the rules allow it, steady brake pressure ``brake_pressure``."""
         v = np.broadcast_to(np.asarray(speed, dtype=float), (batch,)).copy()
         if np.any(v < 0) or not np.all(np.isfinite(v)):
             raise ValueError("initial speed must be finite and >= 0")
         p = self.params
-        lag = int(round(p.brakes.dead_time / dt))
+        lag = round(p.brakes.dead_time / dt)
         S = np.zeros((batch, K.S_N))
         I = np.zeros((batch, K.I_N), dtype=np.int64)
         S[:, K.S_V] = v
@@ -134,13 +180,17 @@ class Vehicle:
         for b in range(batch):
             gear = 1
             for g in range(2, self.n_gears + 1):  # highest gear not due to downshift
-                down = np.interp(light, np.arange(len(tr.schedule_throttle)), tr.downshift_kmh[g - 2])
+                down = np.interp(
+                    light, np.arange(len(tr.schedule_throttle)), tr.downshift_kmh[g - 2]
+                )
                 if ms_to_kmh(v[b]) > down:
                     gear = g
             wt = v[b] / p.wheels.rolling_radius * tr.ratios[gear - 1] * tr.final_drive
             lockable = gear in p.torque_converter.lockup_gears
             locked = lockable and wt >= p.torque_converter.lockup_min_rpm * K.RPM
             I[b, K.I_GEAR] = gear
+            I[b, K.I_SHIFT_FROM] = gear
+            I[b, K.I_SHIFT_TO] = gear
             I[b, K.I_LOCKED] = int(locked)
             S[b, K.S_LOCK] = 1.0 if locked else 0.0
             S[b, K.S_WE] = wt if locked else max(p.engine.idle_rpm * K.RPM, wt)
@@ -148,13 +198,22 @@ class Vehicle:
         return VehicleState(S, I, Q, np.zeros((batch, K.O_N)), np.zeros((batch, L.C_N)))
 
     # -- stepping ---------------------------------------------------------------------
-    def step(self, state: VehicleState, throttle, brake_pressure, dt: float = DEFAULT_DT,
-             grade=0.0, adhesion=1.0) -> VehicleState:  # fmt: skip
+    def step(
+        self,
+        state: VehicleState,
+        throttle,
+        brake_pressure,
+        dt: float = DEFAULT_DT,
+        grade=0.0,
+        adhesion=1.0,
+    ) -> VehicleState:
         """Advance every car by ``dt`` (s): throttle 0..1, brake pressure command (MPa),
         grade (rise over run), adhesion as a factor of the road's. In place; returns it."""
         b = state.S.shape[0]
-        args = [np.broadcast_to(np.asarray(a, dtype=float), (b,)) for a in
-                (throttle, brake_pressure, grade, adhesion)]  # fmt: skip
+        args = [
+            np.broadcast_to(np.asarray(a, dtype=float), (b,))
+            for a in (throttle, brake_pressure, grade, adhesion)
+        ]
         _step_batch(state.S, state.I, state.Q, state.O, *args, dt, self._pv(dt), *self.maps)
         return state
 
@@ -163,19 +222,39 @@ class Vehicle:
         b = state.S.shape[0]
         a = np.broadcast_to(np.asarray(a_des, dtype=float), (b,))
         th, pb = np.empty(b), np.empty(b)
-        _command_batch(a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), *self.maps, th, pb)
+        _command_batch(
+            a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), *self.maps, *self.coast, th, pb
+        )
         return th, pb
 
     # -- whole runs -------------------------------------------------------------------
-    def run(self, state: VehicleState, duration: float, throttle=0.0, brake_pressure=0.0,
-            grade=0.0, adhesion=1.0, dt: float = DEFAULT_DT, every: int = 1) -> Run:  # fmt: skip
+    def run(
+        self,
+        state: VehicleState,
+        duration: float,
+        throttle=0.0,
+        brake_pressure=0.0,
+        grade=0.0,
+        adhesion=1.0,
+        dt: float = DEFAULT_DT,
+        every: int = 1,
+    ) -> Run:
         """Open loop: pedal ``throttle`` and brake pressure command held (or given per
         step as (B, N) arrays). Records every ``every``-th step."""
-        return self._run(state, duration, dt, every, throttle, brake_pressure, None, grade,
-                         adhesion)  # fmt: skip
+        return self._run(
+            state, duration, dt, every, throttle, brake_pressure, None, grade, adhesion
+        )
 
-    def follow(self, state: VehicleState, a_des, duration: float, grade=0.0, adhesion=1.0,
-               dt: float = DEFAULT_DT, every: int = 1) -> Run:  # fmt: skip
+    def follow(
+        self,
+        state: VehicleState,
+        a_des,
+        duration: float,
+        grade=0.0,
+        adhesion=1.0,
+        dt: float = DEFAULT_DT,
+        every: int = 1,
+    ) -> Run:
         """Lower controller and plant together: follow desired acceleration ``a_des``
         (m/s², held or (B, N) per step)."""
         return self._run(state, duration, dt, every, 0.0, 0.0, a_des, grade, adhesion)
@@ -183,7 +262,7 @@ class Vehicle:
     def _run(self, state, duration, dt, every, throttle, brake, a_des, grade, adhesion) -> Run:
         if not (dt > 0 and duration > 0 and every >= 1):
             raise ValueError("dt and duration must be > 0 and every >= 1")
-        n = int(round(duration / dt))
+        n = round(duration / dt)
         b = state.S.shape[0]
 
         def per_step(x):
@@ -195,8 +274,22 @@ class Vehicle:
         closed = a_des is not None
         inputs = [per_step(v) for v in (throttle, brake, a_des if closed else 0.0, grade, adhesion)]
         rec = np.empty((b, n // every, N_CH))
-        _run_kernel(state.S, state.I, state.Q, state.O, state.C, *inputs, closed, dt, every,
-                    self._pv(dt), self.lv, *self.maps, rec)  # fmt: skip
+        _run_kernel(
+            state.S,
+            state.I,
+            state.Q,
+            state.O,
+            state.C,
+            *inputs,
+            closed,
+            dt,
+            every,
+            self._pv(dt),
+            self.lv,
+            *self.maps,
+            *self.coast,
+            rec,
+        )
         t = (np.arange(n // every) + 1) * every * dt
         return Run(t, {name: rec[:, :, k] for k, name in enumerate(CHANNELS)})
 
@@ -204,27 +297,55 @@ class Vehicle:
 def _pack(p: VehicleParams):
     """Scalar parameters into one vector, maps into arrays (SI units, rad/s)."""
     pv = np.zeros(K.P_N)
-    body, road, eng, tc, tr, br = p.body, p.road, p.engine, p.torque_converter, p.transmission, p.brakes
+    body, road, eng, tc, tr, br = (
+        p.body,
+        p.road,
+        p.engine,
+        p.torque_converter,
+        p.transmission,
+        p.brakes,
+    )
     for idx, value in (
-        (K.P_MASS, body.mass), (K.P_LF, body.cg_to_front_axle), (K.P_LR, body.cg_to_rear_axle),
-        (K.P_H, body.cg_height), (K.P_RWD, 1.0 if body.driven_axle == "rear" else 0.0),
+        (K.P_MASS, body.mass),
+        (K.P_LF, body.cg_to_front_axle),
+        (K.P_LR, body.cg_to_rear_axle),
+        (K.P_H, body.cg_height),
+        (K.P_RWD, 1.0 if body.driven_axle == "rear" else 0.0),
         (K.P_CD_A, body.drag_coefficient * body.frontal_area),
-        (K.P_CRR, body.rolling_resistance), (K.P_MU, road.adhesion), (K.P_RHO, road.air_density),
-        (K.P_G, road.gravity), (K.P_R, p.wheels.rolling_radius), (K.P_JW, p.wheels.spin_inertia),
-        (K.P_JE, eng.inertia), (K.P_IDLE, eng.idle_rpm), (K.P_IDLE_GAIN, eng.idle_gain),
-        (K.P_IDLE_MAX, eng.idle_throttle_max), (K.P_LIMIT, eng.limiter_rpm),
-        (K.P_LOCK_SR, tc.lockup_speed_ratio), (K.P_LOCK_MIN, tc.lockup_min_rpm),
-        (K.P_LOCK_REL, tc.lockup_release_rpm), (K.P_FD, tr.final_drive),
-        (K.P_FD_EFF, tr.final_drive_efficiency), (K.P_SHIFT_T, tr.shift_time),
-        (K.P_DIP, tr.shift_torque_dip), (K.P_MIN_SHIFT, tr.min_time_between_shifts),
-        (K.P_TAU_B, br.time_constant), (K.P_DEAD_B, br.dead_time), (K.P_PMAX, br.max_pressure),
-        (K.P_REAR_RATIO, br.rear_pressure_ratio), (K.P_KF, br.front_gain),
-        (K.P_KR, br.rear_gain), (K.P_NGEARS, len(tr.ratios)),
-        (K.P_TAU_E, eng.torque_time_constant), (K.P_DRAG0, tr.drag_torque[0]),
-        (K.P_DRAG1, tr.drag_torque[1]), (K.P_SLIP, p.wheels.peak_slip),
-        (K.P_LIMIT_BAND, eng.limiter_band_rpm), (K.P_LOCK_T, tc.lockup_time),
+        (K.P_CRR, body.rolling_resistance),
+        (K.P_MU, road.adhesion),
+        (K.P_RHO, road.air_density),
+        (K.P_G, road.gravity),
+        (K.P_R, p.wheels.rolling_radius),
+        (K.P_JW, p.wheels.spin_inertia),
+        (K.P_JE, eng.inertia),
+        (K.P_IDLE, eng.idle_rpm),
+        (K.P_IDLE_GAIN, eng.idle_gain),
+        (K.P_IDLE_MAX, eng.idle_throttle_max),
+        (K.P_LIMIT, eng.limiter_rpm),
+        (K.P_LOCK_SR, tc.lockup_speed_ratio),
+        (K.P_LOCK_MIN, tc.lockup_min_rpm),
+        (K.P_LOCK_REL, tc.lockup_release_rpm),
+        (K.P_FD, tr.final_drive),
+        (K.P_FD_EFF, tr.final_drive_efficiency),
+        (K.P_SHIFT_T, tr.shift_time),
+        (K.P_DIP, tr.shift_torque_dip),
+        (K.P_MIN_SHIFT, tr.min_time_between_shifts),
+        (K.P_TAU_B, br.time_constant),
+        (K.P_DEAD_B, br.dead_time),
+        (K.P_PMAX, br.max_pressure),
+        (K.P_REAR_RATIO, br.rear_pressure_ratio),
+        (K.P_KF, br.front_gain),
+        (K.P_KR, br.rear_gain),
+        (K.P_NGEARS, len(tr.ratios)),
+        (K.P_TAU_E, eng.torque_time_constant),
+        (K.P_DRAG0, tr.drag_torque[0]),
+        (K.P_DRAG1, tr.drag_torque[1]),
+        (K.P_SLIP, p.wheels.peak_slip),
+        (K.P_LIMIT_BAND, eng.limiter_band_rpm),
+        (K.P_LOCK_T, tc.lockup_time),
         (K.P_LOCK_CAP, tc.lockup_capacity),
-    ):  # fmt: skip
+    ):
         pv[idx] = value
     capacity = 1.0 / np.asarray(tc.capacity_factor) ** 2
     # the capacity falls to zero at the coupling point SR = 1
@@ -233,15 +354,29 @@ def _pack(p: VehicleParams):
     tc_tr = np.append(tc.torque_ratio, tc.torque_ratio[-1])
     lock = np.array([1 if g + 1 in tc.lockup_gears else 0 for g in range(len(tr.ratios))])
     maps = (
-        np.asarray(eng.speed_rpm) * K.RPM, np.asarray(eng.full_load, dtype=float),
-        np.asarray(eng.closed_throttle_rpm) * K.RPM, np.asarray(eng.closed_throttle, dtype=float),
-        tc_sr, tc_cap, tc_tr, np.asarray(tr.ratios), np.asarray(tr.inertias),
-        np.asarray(tr.efficiencies), lock.astype(np.int64), np.asarray(tr.schedule_throttle),
-        np.asarray(tr.upshift_kmh, dtype=float), np.asarray(tr.downshift_kmh, dtype=float),
-    )  # fmt: skip
+        np.asarray(eng.speed_rpm) * K.RPM,
+        np.asarray(eng.full_load, dtype=float),
+        np.asarray(eng.closed_throttle_rpm) * K.RPM,
+        np.asarray(eng.closed_throttle, dtype=float),
+        tc_sr,
+        tc_cap,
+        tc_tr,
+        np.asarray(tr.ratios),
+        np.asarray(tr.inertias),
+        np.asarray(tr.efficiencies),
+        lock.astype(np.int64),
+        np.asarray(tr.schedule_throttle),
+        np.asarray(tr.upshift_kmh, dtype=float).reshape(
+            len(tr.ratios) - 1, -1 if len(tr.ratios) > 1 else len(tr.schedule_throttle)
+        ),
+        np.asarray(tr.downshift_kmh, dtype=float).reshape(
+            len(tr.ratios) - 1, -1 if len(tr.ratios) > 1 else len(tr.schedule_throttle)
+        ),
+    )
     lc = p.lower_controller
     lv = np.zeros(L.L_N)
     lv[L.L_BAND], lv[L.L_KI], lv[L.L_ILIM] = lc.hysteresis, lc.integral_gain, lc.integral_limit
+    lv[L.L_KP] = lc.proportional_gain
     return pv, maps, lv
 
 
@@ -249,39 +384,205 @@ _njit = nb.njit(cache=True, nogil=True, error_model="numpy")
 
 
 @_njit
-def _step_batch(S, I, Q, O, throttle, brake, grade, adhesion, dt, pv, eng_x, eng_full, ct_x,
-                ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff, lock_gear, sch_thr,
-                sch_up, sch_down):  # fmt: skip
+def _step_batch(
+    S,
+    I,
+    Q,
+    O,
+    throttle,
+    brake,
+    grade,
+    adhesion,
+    dt,
+    pv,
+    eng_x,
+    eng_full,
+    ct_x,
+    ct_y,
+    tc_sr,
+    tc_cap,
+    tc_tr,
+    g_ratio,
+    g_inertia,
+    g_eff,
+    lock_gear,
+    sch_thr,
+    sch_up,
+    sch_down,
+):
     for b in range(S.shape[0]):
-        K.plant_step(b, S, I, Q, O, throttle[b], brake[b], grade[b], adhesion[b], dt, pv, eng_x,
-                     eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff,
-                     lock_gear, sch_thr, sch_up, sch_down)  # fmt: skip
+        K.plant_step(
+            b,
+            S,
+            I,
+            Q,
+            O,
+            throttle[b],
+            brake[b],
+            grade[b],
+            adhesion[b],
+            dt,
+            pv,
+            eng_x,
+            eng_full,
+            ct_x,
+            ct_y,
+            tc_sr,
+            tc_cap,
+            tc_tr,
+            g_ratio,
+            g_inertia,
+            g_eff,
+            lock_gear,
+            sch_thr,
+            sch_up,
+            sch_down,
+        )
 
 
 @_njit
-def _command_batch(a_des, C, S, I, dt, lv, pv, eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap,
-                   tc_tr, g_ratio, g_inertia, g_eff, lock_gear, sch_thr, sch_up, sch_down, th,
-                   pb):  # fmt: skip
+def _command_batch(
+    a_des,
+    C,
+    S,
+    I,
+    dt,
+    lv,
+    pv,
+    eng_x,
+    eng_full,
+    ct_x,
+    ct_y,
+    tc_sr,
+    tc_cap,
+    tc_tr,
+    g_ratio,
+    g_inertia,
+    g_eff,
+    lock_gear,
+    sch_thr,
+    sch_up,
+    sch_down,
+    coast_wt,
+    coast_t,
+    th,
+    pb,
+):
     for b in range(S.shape[0]):
-        th[b], pb[b] = L.lower_step(b, a_des[b], C, S, I, dt, lv, pv, eng_x, eng_full, ct_x,
-                                    ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff)  # fmt: skip
+        th[b], pb[b] = L.lower_step(
+            b,
+            a_des[b],
+            C,
+            S,
+            I,
+            dt,
+            lv,
+            pv,
+            eng_x,
+            eng_full,
+            ct_x,
+            ct_y,
+            tc_sr,
+            tc_cap,
+            tc_tr,
+            g_ratio,
+            g_inertia,
+            g_eff,
+            coast_wt,
+            coast_t,
+        )
 
 
 @nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
-def _run_kernel(S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, dt, every, pv,
-                lv, eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff,
-                lock_gear, sch_thr, sch_up, sch_down, rec):  # fmt: skip
+def _run_kernel(
+    S,
+    I,
+    Q,
+    O,
+    C,
+    throttle,
+    brake,
+    a_des,
+    grade,
+    adhesion,
+    closed,
+    dt,
+    every,
+    pv,
+    lv,
+    eng_x,
+    eng_full,
+    ct_x,
+    ct_y,
+    tc_sr,
+    tc_cap,
+    tc_tr,
+    g_ratio,
+    g_inertia,
+    g_eff,
+    lock_gear,
+    sch_thr,
+    sch_up,
+    sch_down,
+    coast_wt,
+    coast_t,
+    rec,
+):
     n = throttle.shape[1]
     for b in nb.prange(S.shape[0]):  # cars are independent: one whole run per car
         for k in range(n):
             th = throttle[b, k]
             pc = brake[b, k]
             if closed:
-                th, pc = L.lower_step(b, a_des[b, k], C, S, I, dt, lv, pv, eng_x, eng_full, ct_x,
-                                      ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff)  # fmt: skip
-            K.plant_step(b, S, I, Q, O, th, pc, grade[b, k], adhesion[b, k], dt, pv, eng_x,
-                         eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff,
-                         lock_gear, sch_thr, sch_up, sch_down)  # fmt: skip
+                th, pc = L.lower_step(
+                    b,
+                    a_des[b, k],
+                    C,
+                    S,
+                    I,
+                    dt,
+                    lv,
+                    pv,
+                    eng_x,
+                    eng_full,
+                    ct_x,
+                    ct_y,
+                    tc_sr,
+                    tc_cap,
+                    tc_tr,
+                    g_ratio,
+                    g_inertia,
+                    g_eff,
+                    coast_wt,
+                    coast_t,
+                )
+            K.plant_step(
+                b,
+                S,
+                I,
+                Q,
+                O,
+                th,
+                pc,
+                grade[b, k],
+                adhesion[b, k],
+                dt,
+                pv,
+                eng_x,
+                eng_full,
+                ct_x,
+                ct_y,
+                tc_sr,
+                tc_cap,
+                tc_tr,
+                g_ratio,
+                g_inertia,
+                g_eff,
+                lock_gear,
+                sch_thr,
+                sch_up,
+                sch_down,
+            )
             if (k + 1) % every == 0:
                 _record(rec[b, (k + 1) // every - 1], S, I, O, b, th, pc, a_des[b, k])
 
@@ -309,4 +610,3 @@ def _record(row, S, I, O, b, throttle_cmd, brake_cmd, a_des):
     row[18] = throttle_cmd
     row[19] = brake_cmd
     row[20] = a_des
-

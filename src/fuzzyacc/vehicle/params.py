@@ -8,6 +8,7 @@ as NaN in the middle of a run.
 
 from __future__ import annotations
 
+import itertools
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
@@ -28,7 +29,7 @@ class _Strict(BaseModel):
 
 
 def _increasing(name: str, values: list[float], strict: bool = True) -> None:
-    pairs = zip(values, values[1:])
+    pairs = itertools.pairwise(values)
     if any((b <= a) if strict else (b < a) for a, b in pairs):
         raise ValueError(f"{name} must be {'strictly ' if strict else ''}increasing")
 
@@ -77,7 +78,10 @@ class Engine(_Strict):
     def _maps(self):
         if len(self.speed_rpm) != len(self.full_load) or len(self.speed_rpm) < 2:
             raise ValueError("full_load needs one value per speed_rpm point (at least 2)")
-        if len(self.closed_throttle_rpm) != len(self.closed_throttle) or len(self.closed_throttle) < 2:
+        if (
+            len(self.closed_throttle_rpm) != len(self.closed_throttle)
+            or len(self.closed_throttle) < 2
+        ):
             raise ValueError("closed_throttle needs one value per closed_throttle_rpm point")
         _increasing("speed_rpm", self.speed_rpm)
         _increasing("closed_throttle_rpm", self.closed_throttle_rpm)
@@ -161,6 +165,7 @@ class Brakes(_Strict):
 
 class LowerController(_Strict):
     hysteresis: NonNegative
+    proportional_gain: NonNegative
     integral_gain: NonNegative
     integral_limit: NonNegative
 
@@ -200,7 +205,11 @@ def parse_vehicle(data, path="<data>") -> VehicleParams:
         first = err.errors()[0]
         msg = first["msg"].removeprefix("Value error, ")
         got = first.get("input")
-        extra = f", got {got!r}" if first["type"] != "missing" and not isinstance(got, dict | list) else ""
+        extra = (
+            f", got {got!r}"
+            if first["type"] != "missing" and not isinstance(got, dict | list)
+            else ""
+        )
         raise FormatError(path, None, f"{_where(first)}: {msg}{extra}") from None
 
 

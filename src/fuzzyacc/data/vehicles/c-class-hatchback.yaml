@@ -92,5 +92,6 @@ brakes:
 lower_controller:
   # the inverse model's drive/brake switch and its integral correction [est]
   hysteresis: 0.1              # m/s^2, band around the coasting acceleration
-  integral_gain: 3.0           # 1/s, on the acceleration error
+  proportional_gain: 2.0       # on the acceleration error
+  integral_gain: 20.0          # 1/s, on the acceleration error
   integral_limit: 1.0          # m/s^2, anti-windup clamp

@@ -1,0 +1,51 @@
+"""The lower controller with the plant: a_des in, acceleration out."""
+
+import numpy as np
+import pytest
+
+from fuzzyacc.vehicle.tracking import tracking_grid
+
+
+@pytest.fixture(scope="module")
+def grid():
+    return tracking_grid()
+
+
+def test_steps_and_ramps_are_followed_within_0_15_rms(grid):
+    scored = ~np.isnan(grid.rms)
+    # every case that leaves something to score is followed; most cases do
+    assert scored.mean() > 0.85
+    worst = np.nanargmax(grid.rms)
+    assert grid.rms[worst] <= 0.15, grid.frame().iloc[worst].to_dict()
+
+
+def test_what_is_left_out_is_accounted_for(grid):
+    frame = grid.frame()
+    unscored = frame[frame.rms.isna()]
+    # left out only where the car stops within the window or cannot do what is asked
+    assert set(unscored.target) <= {-3.0, -2.0, -1.0, 1.5, 2.0}
+    assert np.all((unscored.speed_kmh <= 10) | (unscored.infeasible_s > 1.0))
+    assert frame.shift_excluded_s.sum() > 0  # shifts happened and were reported
+
+
+def test_throttle_and_brake_never_together(grid):
+    run = grid.run
+    assert not np.any((run["throttle_command"] > 0) & (run["brake_command"] > 0))
+
+
+def test_zero_demand_holds_speed(car):
+    # it follows an acceleration, not a speed: the mean acceleration error stays tiny
+    run = car.follow(car.initial_state(3, [5.0, 20.0, 35.0]), 0.0, 20.0)
+    assert np.all(np.abs(run["acceleration"].mean(axis=1)) < 0.01)
+    np.testing.assert_allclose(run["speed"][:, -1], [5.0, 20.0, 35.0], atol=0.2)
+
+
+def test_stops_and_holds_at_standstill(car):
+    run = car.follow(car.initial_state(1, 10.0), -2.0, 8.0)
+    assert np.all(run["speed"][0, run.t > 6.0] == 0.0)  # stopped, and no creep
+    assert run["brake_pressure"][0, -1] > 0.5
+
+
+def test_grade_is_absorbed_by_the_integral_term(car):
+    run = car.follow(car.initial_state(2, 20.0), 0.0, 15.0, grade=[0.06, -0.06])
+    np.testing.assert_allclose(run["acceleration"][:, -400:], 0.0, atol=0.02)
