@@ -101,6 +101,46 @@ def cmd_convert(args) -> None:
     print(f"wrote {target}")
 
 
+def _save(fig, path: Path) -> None:
+    tmp = path.with_suffix(".tmp" + path.suffix)
+    fig.savefig(tmp, dpi=110)
+    tmp.replace(path)  # never leave a half-written figure
+
+
+def cmd_vehicle(args) -> None:
+    from .report import vehicle as plots
+    from .vehicle import Vehicle, load_vehicle
+    from .vehicle.figures import full_throttle, measure
+    from .vehicle.tracking import tracking_grid
+
+    car = Vehicle(load_vehicle(args.vehicle))
+    print(f"vehicle: {car.params.name}")
+    figures = measure(car)
+    width = max(len(r[0]) for r in figures.table())
+    for name, ours, theirs in figures.table():
+        print(f"  {name:<{width}}  {ours:>16}   ({theirs})")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    _save(plots.tractive_force(car), out / "vehicle_tractive_force.png")
+    _save(plots.shift_map(car), out / "vehicle_shift_map.png")
+    _save(plots.engine_map(car), out / "vehicle_engine_map.png")
+    _save(
+        plots.full_throttle_run(full_throttle(car, duration=40.0)),
+        out / "vehicle_full_throttle.png",
+    )
+    if not args.no_tracking:
+        result = tracking_grid(car)
+        frame = result.frame()
+        print(
+            f"  tracking: {frame.rms.notna().sum()} of {len(frame)} cases scored, "
+            f"worst RMS {frame.rms.max():.3f} m/s² (shift transients left out: "
+            f"{frame.shift_excluded_s.sum():.1f} s; beyond full throttle: "
+            f"{frame.infeasible_s.sum():.1f} s)"
+        )
+        _save(plots.tracking(result), out / "vehicle_tracking.png")
+    print(f"wrote figures to {out}/")
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fuzzyacc", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -108,6 +148,16 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--out", default="out", help="folder for figures (default: out)")
     d.add_argument("--points", type=int, default=61, help="grid points per axis of the plot")
     d.set_defaults(func=cmd_demo)
+    v = sub.add_parser("vehicle", help="print a vehicle's sanity figures and plot its maps")
+    v.add_argument(
+        "vehicle",
+        nargs="?",
+        default="c-class-hatchback",
+        help="vehicle file or built-in name (default: c-class-hatchback)",
+    )
+    v.add_argument("--out", default="out", help="folder for figures (default: out)")
+    v.add_argument("--no-tracking", action="store_true", help="skip the tracking grid")
+    v.set_defaults(func=cmd_vehicle)
     f = sub.add_parser("fuzzy", help="work with fuzzy engines (.yaml, .fll, .fis, built-in)")
     fs = f.add_subparsers(dest="fuzzy_command", required=True)
     for name, func, helptext in (

@@ -86,7 +86,7 @@ def test_halving_the_step_changes_the_speed_trace_by_under_0_05_kmh(car):
     traces = []
     for dt in (DEFAULT_DT, DEFAULT_DT / 2):
         run = car.run(
-            car.initial_state(1, 0.0, dt=dt), 70.0, throttle=1.0, dt=dt, every=round(0.05 / dt)
+            car.initial_state(1, 0.0, dt=dt), 70.0, throttle=1.0, dt=dt, every=round(0.1 / dt)
         )
         traces.append(run["speed"][0] * 3.6)
     assert np.abs(traces[0] - traces[1]).max() < 0.05
@@ -148,9 +148,10 @@ def test_state_readouts(car):
         car.step(state, [1.0, 0.0], [0.0, 2.0])
     assert state.speed.shape == (2,) and state.gear[1] >= 3
     assert state.engine_rpm[0] > 600 and state.brake_pressure[1] > 0
-    frame = car.run(state, 0.1).frame()
+    run = car.run(state, 0.1)
+    frame = run.frame()
     assert {"car", "t", "speed", "gear", "converter_slip", "brake_pressure"} <= set(frame.columns)
-    assert len(frame) == 2 * 40
+    assert len(frame) == 2 * len(run.t) == 2 * round(0.1 / DEFAULT_DT)
 
 
 def test_bad_inputs_refused(car):

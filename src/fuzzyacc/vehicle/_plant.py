@@ -96,44 +96,46 @@ SLIP_LAG = 0.05  # s: the tyre's slip builds up with a lag (relaxation length ov
 
 
 @_jit
-def interp(x, xs, ys):
-    """Linear interpolation in a short sorted table, held flat beyond its ends."""
+def interp_both(x, xs, ys):
+    """Value and slope of the linear interpolation in a short sorted table, held flat
+    (slope 0) beyond its ends: one search for both."""
     n = xs.shape[0]
     if x <= xs[0]:
-        return ys[0]
+        return ys[0], 0.0
     if x >= xs[n - 1]:
-        return ys[n - 1]
+        return ys[n - 1], 0.0
     k = 1
     while xs[k] < x:
         k += 1
-    t = (x - xs[k - 1]) / (xs[k] - xs[k - 1])
-    return ys[k - 1] + t * (ys[k] - ys[k - 1])
+    slope = (ys[k] - ys[k - 1]) / (xs[k] - xs[k - 1])
+    return ys[k - 1] + slope * (x - xs[k - 1]), slope
+
+
+@_jit
+def interp(x, xs, ys):
+    """Linear interpolation in a short sorted table, held flat beyond its ends."""
+    return interp_both(x, xs, ys)[0]
 
 
 @_jit
 def interp_slope(x, xs, ys):
     """Slope of :func:`interp` at ``x`` (0 beyond the ends)."""
-    n = xs.shape[0]
-    if x <= xs[0] or x >= xs[n - 1]:
-        return 0.0
-    k = 1
-    while xs[k] < x:
-        k += 1
-    return (ys[k] - ys[k - 1]) / (xs[k] - xs[k - 1])
+    return interp_both(x, xs, ys)[1]
+
+
+@_jit
+def engine_torque_and_slope(we, throttle, eng_x, eng_full, ct_x, ct_y):
+    """Engine torque (N m) at speed ``we`` (rad/s), closed-throttle and full-load blend,
+    and its slope d/d(we)."""
+    closed, dclosed = interp_both(we, ct_x, ct_y)
+    full, dfull = interp_both(we, eng_x, eng_full)
+    return closed + throttle * (full - closed), dclosed + throttle * (dfull - dclosed)
 
 
 @_jit
 def engine_torque(we, throttle, eng_x, eng_full, ct_x, ct_y):
     """Engine torque (N m) at speed ``we`` (rad/s): closed-throttle and full-load blend."""
-    closed = interp(we, ct_x, ct_y)
-    return closed + throttle * (interp(we, eng_x, eng_full) - closed)
-
-
-@_jit
-def engine_torque_slope(we, throttle, eng_x, eng_full, ct_x, ct_y):
-    """d(engine torque)/d(we) (N m per rad/s) of :func:`engine_torque`."""
-    closed = interp_slope(we, ct_x, ct_y)
-    return closed + throttle * (interp_slope(we, eng_x, eng_full) - closed)
+    return engine_torque_and_slope(we, throttle, eng_x, eng_full, ct_x, ct_y)[0]
 
 
 @_jit
@@ -155,18 +157,26 @@ def converter(we, wt, tc_sr, tc_cap, tc_tr):
     """
     w = max(we, 1e-6)
     sr = wt / w
-    if sr <= 1.0:
-        cap = interp(sr, tc_sr, tc_cap)
-        dcap = interp_slope(sr, tc_sr, tc_cap)
+    reverse = sr > 1.0
+    x = max(2.0 - sr, 0.0) if reverse else sr
+    n = tc_sr.shape[0]
+    if x <= tc_sr[0]:
+        cap, dcap, tr = tc_cap[0], 0.0, tc_tr[0]
+    elif x >= tc_sr[n - 1]:
+        cap, dcap, tr = tc_cap[n - 1], 0.0, tc_tr[n - 1]
+    else:
+        k = 1
+        while tc_sr[k] < x:
+            k += 1
+        f = (x - tc_sr[k - 1]) / (tc_sr[k] - tc_sr[k - 1])
+        dcap = (tc_cap[k] - tc_cap[k - 1]) / (tc_sr[k] - tc_sr[k - 1])
+        cap = tc_cap[k - 1] + f * (tc_cap[k] - tc_cap[k - 1])
+        tr = tc_tr[k - 1] + f * (tc_tr[k] - tc_tr[k - 1])
+    if not reverse:
         tp = cap * w * w
-        dtp = 2.0 * cap * w - dcap * wt  # d/dwe of cap(wt/we)*we^2
-        return tp, interp(sr, tc_sr, tc_tr) * tp, dtp
-    srr = max(2.0 - sr, 0.0)
-    cap = interp(srr, tc_sr, tc_cap)
-    dcap = interp_slope(srr, tc_sr, tc_cap)
+        return tp, tr * tp, 2.0 * cap * w - dcap * wt  # d/dwe of cap(wt/we)*we^2
     tp = -cap * wt * wt
-    dtp = -dcap * wt * wt * wt / (w * w)  # d/dwe of -cap(2 - wt/we)*wt^2
-    return tp, tp, dtp
+    return tp, tp, -dcap * wt * wt * wt / (w * w)  # d/dwe of -cap(2 - wt/we)*wt^2
 
 
 @_jit
@@ -353,7 +363,7 @@ def plant_step(
     th = max(S[b, S_TH], min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - rpm), 0.0), pv[P_IDLE_MAX]))
     # soft rev limiter: fuel is cut progressively over the band below the limit
     th *= min(max((pv[P_LIMIT] - rpm) / pv[P_LIMIT_BAND], 0.0), 1.0)
-    t_engine = engine_torque(we, th, eng_x, eng_full, ct_x, ct_y)
+    t_engine, dte = engine_torque_and_slope(we, th, eng_x, eng_full, ct_x, ct_y)
     if locked:
         t_turbine = t_engine
         slip = 0.0
@@ -363,7 +373,6 @@ def plant_step(
         # slipping clutch: friction torque, smoothed through zero slip
         t_clutch = clutch * min(max((we - wt) / LOCK_SLIP, -1.0), 1.0)
         dtc = clutch / LOCK_SLIP if abs(we - wt) < LOCK_SLIP else 0.0
-        dte = engine_torque_slope(we, th, eng_x, eng_full, ct_x, ct_y)
         stiffness = max(dtp + dtc - dte, 0.0)  # linearly implicit: stable at any dt
         we_new = we + dt * (t_engine - t_pump - t_clutch) / (pv[P_JE] + dt * stiffness)
         we_new = max(we_new, 1.0)

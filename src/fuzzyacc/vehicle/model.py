@@ -22,7 +22,7 @@ from . import _plant as K
 from .params import VehicleParams, load_vehicle
 
 #: Plant integration step (s). docs/vehicle.md shows the convergence that justifies it.
-DEFAULT_DT = 0.0025
+DEFAULT_DT = 0.004
 
 #: Recorded channels: name -> (column in the output array or state, unit).
 CHANNELS = {

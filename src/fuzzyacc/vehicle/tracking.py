@@ -86,8 +86,8 @@ def tracking_grid(
         changes = tr[1:][np.diff(gear) != 0]
         near_shift = np.zeros_like(tr, dtype=bool)
         half = car.params.transmission.shift_time / 2
-        for tc in changes:
-            near_shift |= (tr >= tc - half) & (tr <= tc + half + settle)
+        for tc in changes:  # a shift starts half its time before the recorded change
+            near_shift |= (tr >= tc - half - every * dt) & (tr <= tc + half + settle)
         v = run["speed"][b]
         want = run["a_des"][b]
         cannot = want > FEASIBLE * car.full_load_acceleration(v, gear)
