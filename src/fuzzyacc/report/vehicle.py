@@ -117,5 +117,6 @@ def tracking(result) -> Figure:
             ylabel="target a_des (m/s²)",
             title=f"{shape}s: RMS error (m/s²)",
         )
+    fig.subplots_adjust(wspace=0.35, right=0.85)
     fig.colorbar(im, ax=axes, shrink=0.8)
     return fig
