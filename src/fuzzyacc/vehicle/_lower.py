@@ -64,20 +64,15 @@ def lower_step(
     dt,
     lv,
     pv,
-    eng_x,
-    eng_full,
-    ct_x,
-    ct_y,
-    tc_sr,
-    tc_cap,
-    tc_tr,
-    g_ratio,
-    g_inertia,
-    g_eff,
-    coast_wt,
-    coast_t,
+    maps,
+    coast,
 ):
-    """Throttle (0..1) and brake pressure command (MPa) for car ``b`` to follow ``a_des``."""
+    """Throttle (0..1) and brake pressure command (MPa) for car ``b`` to follow ``a_des``.
+
+    ``maps`` are the plant's tables (:func:`model._pack`), ``coast`` the open converter's
+    settled coasting torque against turbine speed."""
+    eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff = maps[:10]
+    coast_wt, coast_t = coast
     v = S[b, S_V]
     gear = I[b, I_GEAR]
     locked = I[b, I_LOCKED] != 0

@@ -294,24 +294,27 @@ def plant_step(
     mu_scale,
     dt,
     pv,
-    eng_x,
-    eng_full,
-    ct_x,
-    ct_y,
-    tc_sr,
-    tc_cap,
-    tc_tr,
-    g_ratio,
-    g_inertia,
-    g_eff,
-    lock_gear,
-    sch_thr,
-    sch_up,
-    sch_down,
+    maps,
 ):
     """Advance car ``b`` by ``dt`` under pedal ``throttle`` (0..1) and brake pressure
     command ``p_cmd`` (MPa), on ``grade`` (rise over run) with adhesion ``mu_scale`` times
-    the road's."""
+    the road's. ``maps`` is the tuple of table arrays packed by :func:`model._pack`."""
+    (
+        eng_x,
+        eng_full,
+        ct_x,
+        ct_y,
+        tc_sr,
+        tc_cap,
+        tc_tr,
+        g_ratio,
+        g_inertia,
+        g_eff,
+        lock_gear,
+        sch_thr,
+        sch_up,
+        sch_down,
+    ) = maps
     throttle = min(max(throttle, 0.0), 1.0)
     # brake hydraulics: dead time (ring buffer), then the exact first-order lag
     p_cmd = min(max(p_cmd, 0.0), pv[P_PMAX])

@@ -214,7 +214,7 @@ class Vehicle:
             np.broadcast_to(np.asarray(a, dtype=float), (b,))
             for a in (throttle, brake_pressure, grade, adhesion)
         ]
-        _step_batch(state.S, state.I, state.Q, state.O, *args, dt, self._pv(dt), *self.maps)
+        _step_batch(state.S, state.I, state.Q, state.O, *args, dt, self._pv(dt), self.maps)
         return state
 
     def command(self, state: VehicleState, a_des, dt: float = DEFAULT_DT):
@@ -223,7 +223,7 @@ class Vehicle:
         a = np.broadcast_to(np.asarray(a_des, dtype=float), (b,))
         th, pb = np.empty(b), np.empty(b)
         _command_batch(
-            a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), *self.maps, *self.coast, th, pb
+            a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), self.maps, self.coast, th, pb
         )
         return th, pb
 
@@ -286,8 +286,8 @@ class Vehicle:
             every,
             self._pv(dt),
             self.lv,
-            *self.maps,
-            *self.coast,
+            self.maps,
+            self.coast,
             rec,
         )
         t = (np.arange(n // every) + 1) * every * dt
@@ -395,20 +395,7 @@ def _step_batch(
     adhesion,
     dt,
     pv,
-    eng_x,
-    eng_full,
-    ct_x,
-    ct_y,
-    tc_sr,
-    tc_cap,
-    tc_tr,
-    g_ratio,
-    g_inertia,
-    g_eff,
-    lock_gear,
-    sch_thr,
-    sch_up,
-    sch_down,
+    maps,
 ):
     for b in range(S.shape[0]):
         K.plant_step(
@@ -423,20 +410,7 @@ def _step_batch(
             adhesion[b],
             dt,
             pv,
-            eng_x,
-            eng_full,
-            ct_x,
-            ct_y,
-            tc_sr,
-            tc_cap,
-            tc_tr,
-            g_ratio,
-            g_inertia,
-            g_eff,
-            lock_gear,
-            sch_thr,
-            sch_up,
-            sch_down,
+            maps,
         )
 
 
@@ -449,22 +423,8 @@ def _command_batch(
     dt,
     lv,
     pv,
-    eng_x,
-    eng_full,
-    ct_x,
-    ct_y,
-    tc_sr,
-    tc_cap,
-    tc_tr,
-    g_ratio,
-    g_inertia,
-    g_eff,
-    lock_gear,
-    sch_thr,
-    sch_up,
-    sch_down,
-    coast_wt,
-    coast_t,
+    maps,
+    coast,
     th,
     pb,
 ):
@@ -478,18 +438,8 @@ def _command_batch(
             dt,
             lv,
             pv,
-            eng_x,
-            eng_full,
-            ct_x,
-            ct_y,
-            tc_sr,
-            tc_cap,
-            tc_tr,
-            g_ratio,
-            g_inertia,
-            g_eff,
-            coast_wt,
-            coast_t,
+            maps,
+            coast,
         )
 
 
@@ -510,22 +460,8 @@ def _run_kernel(
     every,
     pv,
     lv,
-    eng_x,
-    eng_full,
-    ct_x,
-    ct_y,
-    tc_sr,
-    tc_cap,
-    tc_tr,
-    g_ratio,
-    g_inertia,
-    g_eff,
-    lock_gear,
-    sch_thr,
-    sch_up,
-    sch_down,
-    coast_wt,
-    coast_t,
+    maps,
+    coast,
     rec,
 ):
     n = throttle.shape[1]
@@ -543,18 +479,8 @@ def _run_kernel(
                     dt,
                     lv,
                     pv,
-                    eng_x,
-                    eng_full,
-                    ct_x,
-                    ct_y,
-                    tc_sr,
-                    tc_cap,
-                    tc_tr,
-                    g_ratio,
-                    g_inertia,
-                    g_eff,
-                    coast_wt,
-                    coast_t,
+                    maps,
+                    coast,
                 )
             K.plant_step(
                 b,
@@ -568,20 +494,7 @@ def _run_kernel(
                 adhesion[b, k],
                 dt,
                 pv,
-                eng_x,
-                eng_full,
-                ct_x,
-                ct_y,
-                tc_sr,
-                tc_cap,
-                tc_tr,
-                g_ratio,
-                g_inertia,
-                g_eff,
-                lock_gear,
-                sch_thr,
-                sch_up,
-                sch_down,
+                maps,
             )
             if (k + 1) % every == 0:
                 _record(rec[b, (k + 1) // every - 1], S, I, O, b, th, pc, a_des[b, k])
