@@ -67,3 +67,19 @@ def test_bad_engine_file_one_line(tmp_path):
     proc = run("fuzzy", "surface", str(bad), "--out", str(tmp_path / "o"))
     assert proc.returncode == 2 and "bad.yaml: inputs.a.terms.x: trimf takes 3" in proc.stderr
     assert not (tmp_path / "o").exists()  # nothing half-written
+
+
+def test_vehicle_prints_figures_and_writes_plots(tmp_path):
+    proc = run("vehicle", "--no-tracking", "--out", str(tmp_path / "out"))
+    assert proc.returncode == 0, proc.stderr
+    assert "torque converter stall speed" in proc.stdout and "(about 1950 rpm)" in proc.stdout
+    for name in ("tractive_force", "shift_map", "engine_map", "full_throttle"):
+        assert (tmp_path / "out" / f"vehicle_{name}.png").stat().st_size > 10_000
+
+
+def test_bad_vehicle_file_one_line(tmp_path):
+    bad = tmp_path / "car.yaml"
+    bad.write_text("name: x\nbody: {mass: -1}\n")
+    proc = run("vehicle", str(bad), "--out", str(tmp_path / "o"))
+    assert proc.returncode == 2 and "car.yaml: body.mass" in proc.stderr
+    assert proc.stderr.count("\n") == 1 and not (tmp_path / "o").exists()
