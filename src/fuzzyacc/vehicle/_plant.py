@@ -118,12 +118,6 @@ def interp(x, xs, ys):
 
 
 @_jit
-def interp_slope(x, xs, ys):
-    """Slope of :func:`interp` at ``x`` (0 beyond the ends)."""
-    return interp_both(x, xs, ys)[1]
-
-
-@_jit
 def engine_torque_and_slope(we, throttle, eng_x, eng_full, ct_x, ct_y):
     """Engine torque (N m) at speed ``we`` (rad/s), closed-throttle and full-load blend,
     and its slope d/d(we)."""
