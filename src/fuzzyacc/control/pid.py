@@ -46,15 +46,20 @@ class PID:
         Output limits.
     tau_d : float
         Time constant (s) of the measurement filter the derivative acts on.
+    integral_band : float
+        The integral acts only while ``|error|`` is within this band (integral
+        separation); infinite by default.
     """
 
-    def __init__(self, dt: float, u_min=-np.inf, u_max=np.inf, tau_d: float = 0.1):
+    def __init__(self, dt: float, u_min=-np.inf, u_max=np.inf, tau_d: float = 0.1,
+                 integral_band: float = np.inf):  # fmt: skip
         if not dt > 0 or not tau_d >= 0:
             raise ValueError("dt must be > 0 and tau_d >= 0")
         self.dt = dt
         self.u_min = u_min
         self.u_max = u_max
         self.alpha = dt / (tau_d + dt)  # exact enough: tau_d >> dt in practice
+        self.integral_band = integral_band
 
     def step(self, state: PIDState, error, measurement, kp, ki, kd) -> np.ndarray:
         """Output for this step; updates ``state`` in place.
@@ -70,7 +75,10 @@ class PID:
         state.filtered = filtered
         state.primed = np.ones_like(state.primed)
         p_and_d = kp * error - kd * state.rate
-        candidate = state.integral + ki * error * self.dt
+        # integral separation: integrate only near the set point, where it removes the
+        # offset, not during large transients, where it would wind up and overshoot
+        near = np.abs(error) <= self.integral_band
+        candidate = state.integral + np.where(near, ki * error * self.dt, 0.0)
         u = p_and_d + candidate
         # conditional integration: hold the integral where it would push further into a limit
         high = (u > self.u_max) & (error > 0)

@@ -72,6 +72,11 @@ class VehicleState:
         return self.S[:, K.S_X]
 
     @property
+    def acceleration(self) -> np.ndarray:
+        """Acceleration of the last step (m/s²): what the car's own sensor reports."""
+        return self.S[:, K.S_A]
+
+    @property
     def engine_rpm(self) -> np.ndarray:
         return self.S[:, K.S_WE] / K.RPM
 

@@ -25,3 +25,22 @@ safe_distance:
   paper:                 # calibrated: 79 m behind a lead at 80 km/h = 3 m + 3.42 s * 22.2 m/s
     standstill_gap: 3.0
     time_gap: 3.42
+# Fuzzy PIDs: K = K0 + scale * dK, dK from the fuzzy engine on the normalised universe
+# [-3, 3]; inputs are mapped there by input_scale (quantisation gains), clipped at the
+# ends. The paper gives none of these numbers: they are chosen here [est] and tuned on
+# the paper's scenarios (docs/control.md).
+cruise:                  # CC: speed error e = v_set - v (m/s), its rate ec (m/s^2)
+  engine: cc-liu
+  input_scale: [0.3, 1.5]        # 10 m/s and 2 m/s^2 reach the universe's ends
+  base_gains: [0.12, 0.02, 0.0]  # Kp (1/s), Ki (1/s^2), Kd (-)
+  output_scale: [0.02, 0.003, 0.0]
+  integral_band: 1.5             # m/s: the integral acts near the set speed only
+following:               # FC: spacing deviation E2 = d - d_safe (m), Vr = v_lead - v (m/s)
+  engine: fc-paper
+  input_scale: [0.1, 0.5]        # 30 m and 6 m/s reach the universe's ends
+  base_gains: [0.03, 0.002, 0.6] # Kp (1/s^2), Ki (1/s^3), Kd (1/s)
+  output_scale: [0.005, 0.0005, 0.05]
+  integral_band: 5.0             # m: the integral acts near the safe distance only
+# bumpless transfer: the controller taking over starts from the applied command and the
+# difference fades with this time constant (s) [est]
+transfer_time_constant: 1.5

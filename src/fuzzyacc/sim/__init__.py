@@ -1,0 +1,1 @@
+"""The closed loop: radar, upper controller, lower controller and plant over a batch."""
