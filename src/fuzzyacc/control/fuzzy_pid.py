@@ -62,9 +62,4 @@ class FuzzyPID:
 
     def step(self, state: PIDState, error, measurement, x1, x2) -> np.ndarray:
         kp, ki, kd = self.gains(x1, x2)
-        self._last_gains = (kp, ki, kd)
         return self.pid.step(state, error, measurement, np.maximum(kp, 0.0), ki, kd)
-
-    def track(self, state: PIDState, applied, error, x1, x2) -> None:
-        kp, _, kd = self.gains(x1, x2)
-        self.pid.track(state, applied, error, np.maximum(kp, 0.0), kd)
