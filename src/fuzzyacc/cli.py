@@ -41,15 +41,19 @@ def _resolution(text: str | None):
     return value
 
 
+def _save(fig, path: Path, dpi: int = 110) -> None:
+    tmp = path.with_suffix(".tmp" + path.suffix)
+    fig.savefig(tmp, dpi=dpi)
+    tmp.replace(path)  # never leave a half-written figure
+
+
 def _write_surface(engine, out_dir: Path, points: int) -> Path:
-    from .report.surface import save_surface
+    from .report.surface import plot_surface
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    surface = control_surface(engine, points=points)
     target = out_dir / f"surface_{engine.name}.png"
-    tmp = target.with_suffix(".tmp.png")
-    save_surface(surface, tmp, title=f"{engine.name}: control surface")
-    tmp.replace(target)  # never leave a half-written figure
+    surface = control_surface(engine, points=points)
+    _save(plot_surface(surface, title=f"{engine.name}: control surface"), target, dpi=120)
     return target
 
 
@@ -99,12 +103,6 @@ def cmd_convert(args) -> None:
     target = Path(args.target)
     save_engine(engine, target)
     print(f"wrote {target}")
-
-
-def _save(fig, path: Path) -> None:
-    tmp = path.with_suffix(".tmp" + path.suffix)
-    fig.savefig(tmp, dpi=110)
-    tmp.replace(path)  # never leave a half-written figure
 
 
 def cmd_vehicle(args) -> None:

@@ -53,18 +53,17 @@ def simulate(scenarios, control_dt: float = 0.02, profile: str = "paper",
     for i in range(n):
         t = i * control_dt
         present = lead.present(t)
+        travelled, v_lead = lead.state(t)
         new = present & ~appeared
         if new.any():  # place the lead gap0 ahead at the moment it enters the lane
-            lead_offset[new] = (state.position[new] + lead.gap0[new]) - lead.distance(t)[new]
+            lead_offset[new] = (state.position[new] + lead.gap0[new]) - travelled[new]
             appeared |= new
-        x_lead = lead.distance(t) + lead_offset
-        v_lead = lead.speed(t)
+        x_lead = travelled + lead_offset
         gap = np.where(present, x_lead - state.position, np.nan)
         rng, rate = radar(np.nan_to_num(gap, nan=-1.0), v_lead - state.speed, present)
         a_des = acc.step(rng, rate, state.speed, state.acceleration)
-        for _ in range(sub):
-            th, pb = car.command(state, a_des, dt)
-            car.step(state, th, pb, dt)
+        # lower controller and plant over the control step: one compiled call
+        th = car.follow(state, a_des, sub * dt, dt=dt, every=sub)["throttle_command"][:, -1]
         values = {
             "speed": state.speed, "acceleration": state.acceleration, "a_des": a_des,
             "gap": gap, "d_safe": acc.d_safe, "lead_speed": np.where(present, v_lead, np.nan),

@@ -352,6 +352,10 @@ def _pack(p: VehicleParams):
         (K.P_LOCK_CAP, tc.lockup_capacity),
     ):
         pv[idx] = value
+
+    def shift_table(rows):  # (gears - 1, throttle points), also for a one-speed box
+        return np.asarray(rows, dtype=float).reshape(len(tr.ratios) - 1, len(tr.schedule_throttle))
+
     capacity = 1.0 / np.asarray(tc.capacity_factor) ** 2
     # the capacity falls to zero at the coupling point SR = 1
     tc_sr = np.append(tc.speed_ratio, 1.0)
@@ -371,12 +375,8 @@ def _pack(p: VehicleParams):
         np.asarray(tr.efficiencies),
         lock.astype(np.int64),
         np.asarray(tr.schedule_throttle),
-        np.asarray(tr.upshift_kmh, dtype=float).reshape(
-            len(tr.ratios) - 1, -1 if len(tr.ratios) > 1 else len(tr.schedule_throttle)
-        ),
-        np.asarray(tr.downshift_kmh, dtype=float).reshape(
-            len(tr.ratios) - 1, -1 if len(tr.ratios) > 1 else len(tr.schedule_throttle)
-        ),
+        shift_table(tr.upshift_kmh),
+        shift_table(tr.downshift_kmh),
     )
     lc = p.lower_controller
     lv = np.zeros(L.L_N)
