@@ -31,7 +31,7 @@ fuzzylite-tool:
 	  else echo "note: Debian's fuzzylite is not installed (needs root and apt-get)"; fi; }
 
 run: $(VENV)/.installed
-	$(VENV)/bin/fuzzyacc demo --out out
+	$(VENV)/bin/fuzzyacc run paper --out out --json out/paper.jsonl
 
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check src tests bench

@@ -10,24 +10,15 @@ Run as ``.venv/bin/python bench/vehicle.py``; the last line is one JSON object.
 from __future__ import annotations
 
 import json
-import time
 
 import numba
 
+from _timing import timed
 from fuzzyacc.vehicle import DEFAULT_DT, Vehicle
 
 DURATION = 70.0
 GOAL_SINGLE_S = 0.050
 GOAL_BATCH = 5e4
-
-
-def timed(fn, repeats: int) -> float:
-    best = float("inf")
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
 
 
 def main() -> None:

@@ -83,3 +83,81 @@ def test_bad_vehicle_file_one_line(tmp_path):
     proc = run("vehicle", str(bad), "--out", str(tmp_path / "o"))
     assert proc.returncode == 2 and "car.yaml: body.mass" in proc.stderr
     assert proc.stderr.count("\n") == 1 and not (tmp_path / "o").exists()
+
+
+RUN_KEYS = {
+    "scenario",
+    "peak_speed_kmh",
+    "min_speed_kmh",
+    "final_speed_kmh",
+    "time_to_target_s",
+    "max_accel",
+    "min_accel",
+    "max_jerk",
+    "rms_jerk",
+    "min_gap_m",
+    "final_gap_m",
+    "min_time_gap_s",
+    "min_ttc_s",
+    "collision",
+}
+
+
+def test_run_paper_writes_json_figures_and_the_table(tmp_path):
+    import json
+
+    out = tmp_path / "out"
+    proc = run("run", "paper", "--out", str(out), "--json", str(out / "paper.jsonl"))
+    assert proc.returncode == 0, proc.stderr
+    assert "published figures beside ours" in proc.stdout and "79.19" in proc.stdout
+    rows = [json.loads(line) for line in (out / "paper.jsonl").read_text().splitlines()]
+    assert [r["scenario"] for r in rows] == [
+        "paper-cc-accel",
+        "paper-cc-decel",
+        "paper-fc-follow",
+        "paper-fc-cutin",
+    ]
+    for r in rows:
+        assert RUN_KEYS <= set(r) and r["collision"] is False
+    assert rows[0]["min_gap_m"] is None and rows[3]["min_gap_m"] > 0
+    for fig in (
+        "fig16-paper-cc-accel",
+        "fig17-paper-cc-decel",
+        "fig19-paper-fc-follow",
+        "fig20-paper-fc-cutin",
+    ):
+        assert (out / f"{fig}.png").stat().st_size > 20_000
+    table = (out / "reference.md").read_text()
+    assert table.startswith("| scenario | figure |") and "paper-fc-cutin" in table
+
+
+def test_run_a_scenario_file(tmp_path):
+    f = tmp_path / "approach.yaml"
+    f.write_text(
+        "duration_s: 20\nhost: {speed_kmh: 90, set_speed_kmh: 100}\n"
+        "lead: {gap_m: 60, profile: {t_s: [0], speed_kmh: [60]}}\n"
+    )
+    assert main(["run", str(f), "--json", str(tmp_path / "m.jsonl")]) == 0
+    assert '"scenario": "approach"' in (tmp_path / "m.jsonl").read_text()
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("duration_s: 20\nhost: {speed_kmh: 90}\n", "bad.yaml: host.set_speed_kmh: Field required"),
+        (
+            "duration_s: 20\nhost: {speed_kmh: 90, set_speed_kmh: 100}\nlead: {gap_m: -5, "
+            "profile: {t_s: [0], speed_kmh: [60]}}\n",
+            "bad.yaml: lead.gap_m: Input should be greater than 0",
+        ),
+        ("duration_s: 20\nhots: {}\n", "bad.yaml: host: Field required"),
+    ],
+)
+def test_run_bad_scenario_one_line_status_2_nothing_written(tmp_path, text, message):
+    f = tmp_path / "bad.yaml"
+    f.write_text(text)
+    out = tmp_path / "out"
+    proc = run("run", str(f), "--out", str(out), "--json", str(out / "m.jsonl"))
+    assert proc.returncode == 2
+    assert proc.stderr.count("\n") == 1 and message in proc.stderr, proc.stderr
+    assert "Traceback" not in proc.stderr and not out.exists()

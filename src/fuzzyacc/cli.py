@@ -139,6 +139,114 @@ def cmd_vehicle(args) -> None:
     print(f"wrote figures to {out}/")
 
 
+def _write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+
+
+def _fmt(value) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool | np.bool_):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return f"{value:.4g}" if abs(value) < 1000 else f"{value:.0f}"
+    return str(value)
+
+
+def _markdown(frame) -> str:
+    head = "| " + " | ".join(frame.columns) + " |"
+    rule = "|" + "|".join("---" for _ in frame.columns) + "|"
+    rows = ["| " + " | ".join(_fmt(v) for v in row) + " |" for row in frame.itertuples(index=False)]
+    return "\n".join([head, rule, *rows]) + "\n"
+
+
+def _json_lines(rows) -> str:
+    import json
+
+    def clean(v):
+        if isinstance(v, float) and not np.isfinite(v):
+            return None
+        return bool(v) if isinstance(v, np.bool_) else v
+
+    return "".join(json.dumps({k: clean(v) for k, v in row.items()}) + "\n" for row in rows)
+
+
+def cmd_run(args) -> None:
+    import pandas as pd
+
+    from .control.saturation import load_profiles
+    from .metrics.reference import reference_table
+    from .metrics.run import run_metrics
+    from .report.run import run_figure
+    from .scenario.library import resolve
+    from .sim.closed_loop import simulate
+
+    cases = resolve(args.scenario)  # every file is checked before anything is written
+    profile = load_profiles()[args.profile]
+    runs = simulate(
+        [s for s, _ in cases], profile=args.profile, fuzzy=args.controller == "fuzzy-pid"
+    )
+    rows = []
+    for scenario, _ in cases:
+        got = run_metrics(runs[runs["scenario"] == scenario.name], scenario.set_speed)
+        rows.append(
+            {
+                "scenario": scenario.name,
+                "controller": args.controller,
+                "profile": args.profile,
+                **got,
+            }
+        )
+    metrics = pd.DataFrame(rows)
+    shown = [
+        "scenario",
+        "peak_speed_kmh",
+        "min_speed_kmh",
+        "final_speed_kmh",
+        "time_to_target_s",
+        "max_accel",
+        "min_accel",
+        "min_gap_m",
+        "min_time_gap_s",
+        "collision",
+    ]
+    print(f"controller {args.controller}, saturation profile {args.profile}")
+    print(metrics[shown].to_string(index=False, formatters={c: _fmt for c in shown}))
+    table = reference_table(runs, cases)
+    if len(table):
+        print(
+            f"\npublished figures beside ours ({table.within.sum()} of {len(table)} within "
+            "1.5 km/h for speeds, 15 % otherwise):"
+        )
+        print(table.to_string(index=False, formatters={c: _fmt for c in table.columns}))
+    if args.json:
+        _write_atomic(Path(args.json), _json_lines(rows))
+        print(f"\nwrote {args.json}")
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        for scenario, ref in cases:
+            stem = f"fig{ref.figure}-{scenario.name}" if ref and ref.figure else scenario.name
+            title = scenario.name + (
+                f" (the paper's Figure {ref.figure})" if ref and ref.figure else ""
+            )
+            frame = runs[runs["scenario"] == scenario.name]
+            _save(
+                run_figure(frame, scenario, f"{title}: {args.controller}, {args.profile}", profile),
+                out / f"{stem}.png",
+            )
+        _write_atomic(out / "metrics.csv", metrics.to_csv(index=False))
+        if len(table):
+            _write_atomic(out / "reference.csv", table.to_csv(index=False))
+            _write_atomic(out / "reference.md", _markdown(table))
+        if args.trace:
+            _write_atomic(out / "trace.csv", runs.to_csv(index=False))
+        print(f"wrote figures and tables to {out}/")
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fuzzyacc", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -156,6 +264,24 @@ def parser() -> argparse.ArgumentParser:
     v.add_argument("--out", default="out", help="folder for figures (default: out)")
     v.add_argument("--no-tracking", action="store_true", help="skip the tracking grid")
     v.set_defaults(func=cmd_vehicle)
+    r = sub.add_parser("run", help="run scenarios in closed loop; metrics, figures, tables")
+    r.add_argument("scenario", help="built-in scenario, group (paper) or scenario file")
+    r.add_argument("--json", help="write the metrics as JSON Lines, one object per scenario")
+    r.add_argument("--out", help="folder for figures and tables")
+    r.add_argument(
+        "--profile",
+        default="paper",
+        choices=("paper", "iso15622"),
+        help="saturation profile (default: paper, +-3 m/s^2)",
+    )
+    r.add_argument(
+        "--controller",
+        default="fuzzy-pid",
+        choices=("fuzzy-pid", "pid"),
+        help="fuzzy-pid (default) or the fixed-gain pid baseline",
+    )
+    r.add_argument("--trace", action="store_true", help="also write the time series (--out)")
+    r.set_defaults(func=cmd_run)
     f = sub.add_parser("fuzzy", help="work with fuzzy engines (.yaml, .fll, .fis, built-in)")
     fs = f.add_subparsers(dest="fuzzy_command", required=True)
     for name, func, helptext in (

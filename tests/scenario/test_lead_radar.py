@@ -8,8 +8,13 @@ from fuzzyacc.scenario.radar import NO_TARGET, radar
 
 
 def test_lead_distance_is_exact_for_a_piecewise_linear_profile():
-    lead = Lead(np.array([[0.0, 10.0, 20.0]]), np.array([[10.0, 20.0, 20.0]]),
-                np.array([30.0]), np.array([0.0]), np.array([np.inf]))  # fmt: skip
+    lead = Lead(
+        np.array([[0.0, 10.0, 20.0]]),
+        np.array([[10.0, 20.0, 20.0]]),
+        np.array([30.0]),
+        np.array([0.0]),
+        np.array([np.inf]),
+    )
     assert lead.distance(10.0)[0] == pytest.approx(150.0)  # trapezoid 0-10 s
     assert lead.distance(25.0)[0] == pytest.approx(150.0 + 15 * 20.0)  # held after the knots
     assert lead.speed(5.0)[0] == pytest.approx(15.0)

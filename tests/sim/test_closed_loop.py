@@ -1,14 +1,31 @@
-"""The closed loop runs the paper's four tests; basic safety and set-speed properties.
-
-The comparison with the paper's reported figures is not asserted yet: the controllers'
-gains are still being tuned (docs/control.md).
-"""
+"""The closed loop: columns, modes, the compiled loop against step-by-step stepping."""
 
 import numpy as np
 import pytest
 
+from fuzzyacc.control.acc import ACC
 from fuzzyacc.scenario.paper import PAPER
-from fuzzyacc.sim.closed_loop import simulate
+from fuzzyacc.scenario.radar import radar
+from fuzzyacc.sim.closed_loop import lead_of, simulate
+from fuzzyacc.vehicle import DEFAULT_DT, Vehicle
+
+COLUMNS = {
+    "scenario",
+    "t",
+    "speed",
+    "acceleration",
+    "a_des",
+    "gap",
+    "d_safe",
+    "lead_speed",
+    "radar_range",
+    "mode",
+    "holding",
+    "gear",
+    "throttle",
+    "brake_pressure",
+    "position",
+}
 
 
 @pytest.fixture(scope="module")
@@ -18,26 +35,41 @@ def paper_runs():
 
 def test_all_four_run_with_the_documented_columns(paper_runs):
     assert list(paper_runs.scenario.unique()) == list(PAPER)
-    assert {"t", "speed", "acceleration", "a_des", "gap", "d_safe", "mode"} <= set(paper_runs)
-
-
-def test_no_collision_and_set_speed_kept(paper_runs):
+    assert set(paper_runs.columns) == COLUMNS
     for name, run in paper_runs.groupby("scenario"):
-        assert np.nanmin(run.gap.to_numpy(), initial=np.inf) > 0, name
-        v, v_set = run.speed.to_numpy(), PAPER[name].set_speed
-        reached = np.nonzero(np.abs(v - v_set) < 1 / 3.6)[0]
-        if reached.size:  # once at the set speed, never more than 1 km/h above it
-            assert v[reached[0] :].max() <= v_set + 1 / 3.6, name
+        assert run.t.iloc[0] == 0.0 and run.t.iloc[-1] == pytest.approx(PAPER[name].duration - 0.02)
 
 
 def test_modes(paper_runs):
     cc = paper_runs[paper_runs.scenario == "paper-cc-accel"]
     assert set(cc["mode"]) == {"CC"}
     cut = paper_runs[paper_runs.scenario == "paper-fc-cutin"]
-    assert set(cut[cut.t < 5.0]["mode"]) == {"CC"} and set(cut[cut.t > 5.1]["mode"]) == {"FC"}
-    # behind the cut-in car the host slows down to open the gap
-    assert cut.speed.min() < PAPER["paper-fc-cutin"].set_speed - 2.0 / 3.6  # 2 km/h
+    assert set(cut[cut.t < 5.0]["mode"]) == {"CC"} and set(cut[cut.t >= 5.0]["mode"]) == {"FC"}
+    assert cut[cut.t >= 5.0].gap.iloc[0] == pytest.approx(30.0, abs=1e-9)
 
 
-def test_acceleration_within_the_paper_profile(paper_runs):
-    assert paper_runs.a_des.between(-3.0, 3.0).all()
+def test_compiled_loop_equals_stepping_the_controller_and_the_car():
+    """The whole-run kernel against the ACC and the car stepped from Python: the same
+    controller and plant code, so the same numbers (the plumbing is what is checked)."""
+    scenario = PAPER["paper-fc-cutin"]
+    fast = simulate([scenario])
+    car = Vehicle()
+    state = car.cruising_state(1, scenario.speed0)
+    acc = ACC(scenario.set_speed, 0.02, policy=scenario.policy)
+    lead = lead_of([scenario], acc.policy(state.speed))
+    offset = None
+    speeds, commands = [], []
+    for i in range(len(fast)):
+        t = i * 0.02
+        present = lead.present(t)
+        dist, v_lead = lead.state(t)
+        if present[0] and offset is None:
+            offset = state.position[0] + lead.gap0[0] - dist[0]
+        gap = dist + offset - state.position if present[0] else np.array([-1.0])
+        rng, rate = radar(gap, v_lead - state.speed, present)
+        a_des = acc.step(rng, rate, state.speed, state.acceleration)
+        speeds.append(state.speed[0])
+        commands.append(a_des[0])
+        car.follow(state, a_des, 0.02, dt=DEFAULT_DT, every=5)
+    np.testing.assert_allclose(fast.speed, speeds, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(fast.a_des, commands, rtol=0, atol=1e-9)

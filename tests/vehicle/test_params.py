@@ -34,7 +34,7 @@ def broken(edit):
         ),
         (
             lambda d: d["transmission"].update(schedule_throttle=[0, 0.25, 0.5, 0.75, 1.2]),
-            r"schedule_throttle.4: Input should be less than or equal to 1",
+            r"schedule_throttle\[4\]: Input should be less than or equal to 1",
         ),
         (
             lambda d: d["transmission"].update(ratios=[3.5, 3.6, 1.4, 1.0, 0.7, 0.58]),

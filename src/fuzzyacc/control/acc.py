@@ -2,20 +2,38 @@
 
 Radar range -1 (no target) -> cruise control (CC) on the set speed; a target -> the
 command is ``min(a_CC, a_FC)``, so the set speed is never exceeded behind a faster lead.
-The controller that is not in charge tracks the applied command (bumpless transfer), so
-a switch does not make the command jump. The controller sees only the radar's range and
+Where the radar gains or loses the target, the controller taking over starts from the
+command that was applied and the difference fades (bumpless transfer). Closing in, the
+command stays under the kinematic floor; stopped behind a stopped lead, the car holds
+on the brakes until the lead moves off. The controller sees only the radar's range and
 range rate and the host's own speed and acceleration.
+
+The step itself is compiled (:mod:`._kernels`); this class holds its arrays, so the
+closed-loop simulator runs the very same code for whole runs.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from . import _kernels as K
 from .fuzzy_pid import FuzzyPID, FuzzyPIDSettings
-from .pid import PIDState
-from .safe_distance import policy_params, safe_distance
+from .safe_distance import SafeDistance
 from .saturation import load_profiles
 from .settings import acc_settings
+
+
+def kinematic_floor(radar_range, range_rate, lead_accel, standstill_gap) -> np.ndarray:
+    """The acceleration (m/s²) that brings the closing speed to zero as the gap reaches
+    the standstill gap while the lead keeps its acceleration (when braking):
+    ``min(a_lead, 0) - Vr² / (2 (d - d0))`` closing in, ``min(a_lead, 0)`` otherwise."""
+    rng, vr, al, d0 = np.broadcast_arrays(
+        *(
+            np.atleast_1d(np.asarray(x, float))
+            for x in (radar_range, range_rate, lead_accel, standstill_gap)
+        )
+    )
+    return np.array([K.kinematic_floor(*args) for args in zip(rng, vr, al, d0)])
 
 
 class ACC:
@@ -26,61 +44,88 @@ class ACC:
     set_speed : array (B,), m/s
     dt : control step, s
     profile : saturation profile name (``paper``, ``iso15622``)
-    policy : safe-distance policy name
+    policy : safe-distance policy name, one for all or one per row
+    fuzzy : schedule the gains with the fuzzy engines (False: the base gains)
     """
 
-    def __init__(self, set_speed, dt: float, profile: str = "paper", policy: str = "paper",
-                 fuzzy: bool = True):  # fmt: skip
-        self.set_speed = np.atleast_1d(np.asarray(set_speed, dtype=float))
-        b = self.set_speed.size
+    def __init__(
+        self,
+        set_speed,
+        dt: float,
+        profile: str = "paper",
+        policy="constant-time-gap",
+        fuzzy: bool = True,
+    ):
+        set_speed = np.atleast_1d(np.asarray(set_speed, dtype=float))
+        b = set_speed.size
         self.dt = dt
         self.profile = load_profiles()[profile]
-        self.policy = policy
-        self.policy_params = policy_params(policy)
+        names = [policy] * b if isinstance(policy, str) else list(policy)
+        self.policy = SafeDistance.of(names)
         lo, hi = self.profile.a_min, self.profile.a_max
         self.cc = FuzzyPID(FuzzyPIDSettings.shipped("cruise"), dt, lo, hi, fixed=not fuzzy)
         self.fc = FuzzyPID(FuzzyPIDSettings.shipped("following"), dt, lo, hi, fixed=not fuzzy)
-        self.cc_state = PIDState.zeros(b)
-        self.fc_state = PIDState.zeros(b)
-        self.a_prev = np.zeros(b)
-        self.following = np.zeros(b, dtype=bool)
-        self.d_safe = np.zeros(b)
-        self.cc_offset = np.zeros(b)
-        self.fc_offset = np.zeros(b)
-        self.fade = float(np.exp(-dt / acc_settings()["transfer_time_constant"]))
+        self.R = self.policy.rows()
+        self.R[:, K.R_VSET] = set_speed
+        self.G = _settings_vector(dt, self.profile, fuzzy)
+        self.Kc = np.stack([self.cc.row, self.fc.row])
+        self.A = np.zeros((b, K.A_N))
+        self.plans = (
+            self.cc.engine.plan._argv,
+            self.cc.engine.plan.cmax,
+            self.fc.engine.plan._argv,
+            self.fc.engine.plan.cmax,
+        )
+        self._scratch = K.scratch(b)
+
+    @property
+    def set_speed(self) -> np.ndarray:
+        return self.R[:, K.R_VSET]
+
+    @property
+    def following(self) -> np.ndarray:
+        """Where the radar has a target (FC active)."""
+        return self.A[:, K.A_FOLLOW] > 0.5
+
+    @property
+    def holding(self) -> np.ndarray:
+        """Where the car holds at a standstill behind a stopped lead."""
+        return self.A[:, K.A_HOLD] > 0.5
+
+    @property
+    def d_safe(self) -> np.ndarray:
+        """Safe distance of the last step (m)."""
+        return self.A[:, K.A_DSAFE]
 
     def step(self, radar_range, range_rate, speed, acceleration) -> np.ndarray:
         """Desired acceleration (m/s²) from the radar (m, m/s; range -1: no target) and
         the host's speed (m/s) and acceleration (m/s²)."""
-        rng = np.asarray(radar_range, dtype=float)
-        target = rng > 0
-        vr = np.where(target, np.asarray(range_rate, dtype=float), 0.0)
-        v = np.asarray(speed, dtype=float)
-        a = np.asarray(acceleration, dtype=float)
-        e1 = self.set_speed - v
-        self.d_safe = safe_distance(self.policy, v, vr, a, self.policy_params)
-        e2 = np.where(target, rng - self.d_safe, 0.0)
-        gained = target & ~self.following
-        lost = ~target & self.following
-        # a new target: the spacing error starts here, not from a jump out of nothing
-        self.fc_state.filtered = np.where(gained, -e2, self.fc_state.filtered)
-        i_cc, i_fc = self.cc_state.integral.copy(), self.fc_state.integral.copy()
-        a_cc = self.cc.step(self.cc_state, e1, v, e1, -a)
-        a_fc = self.fc.step(self.fc_state, e2, -e2, e2, vr)
-        # bumpless transfer where the radar gains or loses the target: the controller that
-        # takes over starts from the command that was applied, and the difference fades
-        # out with the transfer time constant
-        self.fc_offset = np.where(gained, self.a_prev - a_fc, self.fc_offset * self.fade)
-        self.cc_offset = np.where(lost, self.a_prev - a_cc, self.cc_offset * self.fade)
-        a_fc = a_fc + self.fc_offset
-        a_cc = a_cc + self.cc_offset
-        # min(a_CC, a_FC) with a target: the two meet where the command changes hands, so
-        # it stays continuous; the controller not in charge holds its integral (no windup)
-        fc_in_charge = target & (a_fc <= a_cc)
-        self.cc_state.integral = np.where(fc_in_charge, i_cc, self.cc_state.integral)
-        self.fc_state.integral = np.where(~fc_in_charge, i_fc, self.fc_state.integral)
-        command = np.where(fc_in_charge, a_fc, a_cc)
-        command = self.profile.apply(command, self.a_prev, v, self.dt)
-        self.following = target
-        self.a_prev = command
-        return command
+        b = self.A.shape[0]
+        rng, rate, v, a = (
+            np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (b,)))
+            for x in (radar_range, range_rate, speed, acceleration)
+        )
+        out = np.empty(b)
+        K.step_rows(
+            self.A, self.R, self.G, self.Kc, *self.plans, 0, b, rng, rate, v, a, *self._scratch, out
+        )
+        return out
+
+
+def _settings_vector(dt: float, profile, fuzzy: bool) -> np.ndarray:
+    s = acc_settings()
+    g = np.zeros(K.G_N)
+    g[K.G_DT] = dt
+    g[K.G_FADE] = np.exp(-dt / s["transfer_time_constant"])
+    g[K.G_LEAD_ALPHA] = dt / (s["lead_accel_time_constant"] + dt)
+    g[K.G_RELAX_V], g[K.G_RELAX_E] = s["floor_relaxation"]
+    stand = s["standstill"]
+    g[K.G_STOP_V], g[K.G_GO_V], g[K.G_HOLD_A] = (
+        stand["stop_speed"],
+        stand["go_speed"],
+        stand["hold_accel"],
+    )
+    g[K.G_FLOOR] = 1.0 if s["kinematic_floor"] else 0.0
+    g[K.G_FUZZY] = 1.0 if fuzzy else 0.0
+    profile.settings(g)
+    return g

@@ -4,12 +4,14 @@
   steps), time constant ``tau_d``;
 - output limits, with anti-windup by conditional integration: the integral does not grow
   while the output is saturated in the direction the error pushes;
+- integral separation: the integral acts only while the error is within a band;
 - bumpless transfer: :meth:`PID.track` sets the integral so that the controller's output
   equals the command actually applied, so it takes over from another controller without
   a jump.
 
 Gains may be scalars or arrays over the batch, and may change every step (gain
-scheduling, as the fuzzy PIDs do).
+scheduling, as the fuzzy PIDs do). The step is the compiled one the ACC runs
+(:func:`._kernels.pid_update`).
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from . import _kernels as K
 
 
 @dataclass
@@ -51,8 +55,14 @@ class PID:
         separation); infinite by default.
     """
 
-    def __init__(self, dt: float, u_min=-np.inf, u_max=np.inf, tau_d: float = 0.1,
-                 integral_band: float = np.inf):  # fmt: skip
+    def __init__(
+        self,
+        dt: float,
+        u_min=-np.inf,
+        u_max=np.inf,
+        tau_d: float = 0.1,
+        integral_band: float = np.inf,
+    ):
         if not dt > 0 or not tau_d >= 0:
             raise ValueError("dt must be > 0 and tau_d >= 0")
         self.dt = dt
@@ -67,24 +77,23 @@ class PID:
         ``error`` is set point minus measurement; the derivative uses ``-measurement`` so
         that a set-point step does not kick the output.
         """
-        error = np.asarray(error, dtype=float)
-        meas = np.asarray(measurement, dtype=float)
-        previous = np.where(state.primed, state.filtered, meas)
-        filtered = previous + self.alpha * (meas - previous)
-        state.rate = np.where(state.primed, (filtered - previous) / self.dt, 0.0)
-        state.filtered = filtered
-        state.primed = np.ones_like(state.primed)
-        p_and_d = kp * error - kd * state.rate
-        # integral separation: integrate only near the set point, where it removes the
-        # offset, not during large transients, where it would wind up and overshoot
-        near = np.abs(error) <= self.integral_band
-        candidate = state.integral + np.where(near, ki * error * self.dt, 0.0)
-        u = p_and_d + candidate
-        # conditional integration: hold the integral where it would push further into a limit
-        high = (u > self.u_max) & (error > 0)
-        low = (u < self.u_min) & (error < 0)
-        state.integral = np.where(high | low, state.integral, candidate)
-        return np.clip(p_and_d + state.integral, self.u_min, self.u_max)
+        n = state.integral.shape[0]
+        e, m, p, i, d, lo, hi = (
+            np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (n,)))
+            for x in (error, measurement, kp, ki, kd, self.u_min, self.u_max)
+        )
+        st = np.column_stack(
+            [state.integral, state.filtered, state.rate, state.primed.astype(float)]
+        )
+        out = np.empty(n)
+        K.pid_batch(st, e, m, p, i, d, self.dt, self.alpha, lo, hi, float(self.integral_band), out)
+        state.integral, state.filtered, state.rate = (
+            st[:, 0].copy(),
+            st[:, 1].copy(),
+            st[:, 2].copy(),
+        )
+        state.primed = st[:, 3] > 0.5
+        return out
 
     def track(self, state: PIDState, applied, error, kp, kd=0.0) -> None:
         """Bumpless transfer: make the next output continue from ``applied``."""

@@ -8,36 +8,85 @@ Policies (parameters in ``data/control/acc.yaml``):
 - ``paper``: constant time gap calibrated to the paper's cut-in result (a gap of about
   79 m settled behind a lead at 80 km/h).
 
+Every policy is the variable-headway law with its own parameters (a constant time gap
+has no closing or braking gain and no clipping), so a batch may mix policies row by row.
 SI units: v, Vr in m/s, a in m/s², distances in m.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from . import _kernels as K
 from .settings import acc_settings
 
 SAFE_DISTANCE_POLICIES = ("constant-time-gap", "variable-headway", "paper")
+_FIELDS = (
+    "standstill_gap",
+    "time_gap",
+    "closing_gain",
+    "braking_gain",
+    "min_time_gap",
+    "max_time_gap",
+)
+_CONSTANT = {"closing_gain": 0.0, "braking_gain": 0.0, "min_time_gap": 0.0, "max_time_gap": np.inf}
 
 
 def policy_params(policy: str) -> dict:
-    """The shipped parameters of a policy."""
+    """The shipped parameters of a policy (all six, constant-gap defaults filled in)."""
     if policy not in SAFE_DISTANCE_POLICIES:
         raise ValueError(
             f"unknown safe-distance policy '{policy}' (known: {SAFE_DISTANCE_POLICIES})"
         )
-    return dict(acc_settings()["safe_distance"][policy])
+    return {**_CONSTANT, **acc_settings()["safe_distance"][policy]}
 
 
-def safe_distance(policy: str, speed, relative_speed=0.0, acceleration=0.0, params=None):
-    """Safe distance (m) under ``policy``, with its shipped parameters unless ``params``."""
-    params = policy_params(policy) if params is None else params
-    v = np.asarray(speed, dtype=float)
-    if policy in ("constant-time-gap", "paper"):
-        return params["standstill_gap"] + params["time_gap"] * v
-    if policy == "variable-headway":
-        h = (params["time_gap"] - params["closing_gain"] * np.asarray(relative_speed)
-             - params["braking_gain"] * np.asarray(acceleration))  # fmt: skip
-        h = np.clip(h, params["min_time_gap"], params["max_time_gap"])
-        return params["standstill_gap"] + h * v
-    raise ValueError(f"unknown safe-distance policy '{policy}' (known: {SAFE_DISTANCE_POLICIES})")
+@dataclass(frozen=True)
+class SafeDistance:
+    """Policy parameters per row of a batch (arrays of shape (B,))."""
+
+    standstill_gap: np.ndarray
+    time_gap: np.ndarray
+    closing_gain: np.ndarray
+    braking_gain: np.ndarray
+    min_time_gap: np.ndarray
+    max_time_gap: np.ndarray
+
+    @classmethod
+    def of(cls, policies) -> SafeDistance:
+        """From a policy name per row (or one name for a batch of one)."""
+        rows = [policy_params(p) for p in ([policies] if isinstance(policies, str) else policies)]
+        return cls(*(np.array([r[f] for r in rows], dtype=float) for f in _FIELDS))
+
+    def rows(self) -> np.ndarray:
+        """The per-row parameter array of :mod:`._kernels` (``R_D0 .. R_HMAX`` filled)."""
+        r = np.zeros((self.time_gap.size, K.R_N))
+        for col, values in zip(
+            (K.R_D0, K.R_H, K.R_CVR, K.R_CA, K.R_HMIN, K.R_HMAX),
+            (getattr(self, f) for f in _FIELDS),
+        ):
+            r[:, col] = values
+        return r
+
+    def __call__(self, speed, relative_speed=0.0, acceleration=0.0) -> np.ndarray:
+        """Safe distance (m), by the ACC's own compiled code."""
+        n = self.time_gap.size
+        v, vr, a = (
+            np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (n,)))
+            for x in (speed, relative_speed, acceleration)
+        )
+        out = np.empty(n)
+        K.safe_distance_batch(self.rows(), v, vr, a, out)
+        return out
+
+
+def safe_distance(policy: str, speed, relative_speed=0.0, acceleration=0.0) -> np.ndarray:
+    """Safe distance (m) under one ``policy`` with its shipped parameters, for any
+    number of cars (the arrays broadcast)."""
+    v, vr, a = np.broadcast_arrays(
+        *(np.atleast_1d(np.asarray(x, float)) for x in (speed, relative_speed, acceleration))
+    )
+    d = SafeDistance.of([policy] * v.size)(v.ravel(), vr.ravel(), a.ravel())
+    return d.reshape(v.shape) if np.ndim(speed) else d[0]

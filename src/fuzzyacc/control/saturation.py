@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _kernels as K
 from .settings import acc_settings
 
 
@@ -28,21 +29,38 @@ class SaturationProfile:
     speed_high: float = 20.0
 
     def jerk_limit(self, speed) -> np.ndarray:
+        """Jerk limit (m/s³) at ``speed`` (m/s): linear between the two speeds."""
         v = np.asarray(speed, dtype=float)
-        if np.isinf(self.jerk_low_speed) and np.isinf(self.jerk_high_speed):
-            return np.full_like(v, np.inf)
-        return np.interp(v, [self.speed_low, self.speed_high],
-                         [self.jerk_low_speed, self.jerk_high_speed])  # fmt: skip
+        args = (self.jerk_low_speed, self.jerk_high_speed, self.speed_low, self.speed_high)
+        out = np.array([K.jerk_step(x, 1.0, *args) for x in v.ravel()])
+        return out.reshape(v.shape) if v.ndim else out[0]
+
+    def settings(self, g: np.ndarray) -> None:
+        """Write the profile into a settings vector of :mod:`._kernels`."""
+        g[K.G_AMIN], g[K.G_AMAX] = self.a_min, self.a_max
+        g[K.G_JLO], g[K.G_JHI] = self.jerk_low_speed, self.jerk_high_speed
+        g[K.G_VLO], g[K.G_VHI] = self.speed_low, self.speed_high
 
     def apply(self, a_des, previous, speed, dt: float) -> np.ndarray:
         """Limit ``a_des`` to the bounds and its change from ``previous`` to the jerk limit."""
-        a = np.clip(np.asarray(a_des, dtype=float), self.a_min, self.a_max)
-        step = self.jerk_limit(speed) * dt
-        return np.clip(a, np.asarray(previous) - step, np.asarray(previous) + step)
+        a = np.atleast_1d(np.asarray(a_des, dtype=float))
+        n = a.size
+        g = np.zeros(K.G_N)
+        self.settings(g)
+        g[K.G_DT] = dt
+        out = np.empty(n)
+        prev, v = (
+            np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (n,)))
+            for x in (previous, speed)
+        )
+        K.saturate_batch(np.ascontiguousarray(a), prev, v, g, out)
+        return out if np.ndim(a_des) else out[0]
 
 
 def load_profiles() -> dict[str, SaturationProfile]:
     """The profiles shipped in ``data/control/acc.yaml``."""
     doc = acc_settings()["saturation"]
-    return {name: SaturationProfile(name=name, **{k: float(v) for k, v in spec.items()})
-            for name, spec in doc.items()}  # fmt: skip
+    return {
+        name: SaturationProfile(name=name, **{k: float(v) for k, v in spec.items()})
+        for name, spec in doc.items()
+    }

@@ -6,6 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ._kernels import lead_batch
+
 
 @dataclass
 class Lead:
@@ -22,23 +24,19 @@ class Lead:
     _travelled: np.ndarray = field(init=False, repr=False)  # (B, K) distance at each knot
 
     def __post_init__(self):
+        self.times = np.ascontiguousarray(self.times, dtype=float)
+        self.speeds = np.ascontiguousarray(self.speeds, dtype=float)
         seg = 0.5 * (self.speeds[:, 1:] + self.speeds[:, :-1]) * np.diff(self.times, axis=1)
-        self._travelled = np.concatenate([np.zeros((len(self.times), 1)),
-                                          np.cumsum(seg, axis=1)], axis=1)  # fmt: skip
+        self._travelled = np.concatenate(
+            [np.zeros((len(self.times), 1)), np.cumsum(seg, axis=1)], axis=1
+        )
 
     def state(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Distance travelled since t = 0 (m) and speed (m/s) at ``t``, for every row:
         exact for the piecewise-linear profile."""
-        rows = np.arange(len(self.times))
-        k = np.maximum((self.times <= t).sum(axis=1) - 1, 0)  # last knot at or before t
-        nxt = np.minimum(k + 1, self.times.shape[1] - 1)
-        t0, t1 = self.times[rows, k], self.times[rows, nxt]
-        v0, v1 = self.speeds[rows, k], self.speeds[rows, nxt]
-        span = t1 - t0
-        slope = np.where(span > 0, (v1 - v0) / np.where(span > 0, span, 1.0), 0.0)
-        dt = t - t0
-        speed = v0 + slope * dt
-        return self._travelled[rows, k] + v0 * dt + 0.5 * slope * dt * dt, speed
+        dist, speed = np.empty(len(self.times)), np.empty(len(self.times))
+        lead_batch(self.times, self.speeds, self._travelled, float(t), dist, speed)
+        return dist, speed
 
     def speed(self, t: float) -> np.ndarray:
         return self.state(t)[1]

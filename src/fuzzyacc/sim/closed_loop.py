@@ -1,84 +1,137 @@
 """Closed-loop simulation of ACC scenarios over a batch.
 
 The upper controller runs at ``control_dt`` (50 Hz by default), the lower controller and
-the plant at the plant's step inside it. Results come as a pandas DataFrame, one row per
-control step and scenario, SI units:
+the plant at the plant's step inside it, all in one compiled call
+(:mod:`._loop`). Results come as a pandas DataFrame, one row per recorded control step
+and scenario, SI units, the state at time ``t`` and the command computed from it:
 
-``scenario, t`` (s), ``speed`` (m/s), ``acceleration`` (m/s²), ``a_des`` (m/s²),
-``gap`` (m, NaN without a lead in lane), ``d_safe`` (m), ``lead_speed`` (m/s),
-``radar_range`` (m, -1 for none), ``mode`` (``CC``/``FC``), ``gear``, ``throttle``,
-``brake_pressure`` (MPa).
+``scenario, t`` (s), ``speed`` (m/s), ``acceleration`` (m/s², the car's sensor),
+``a_des`` (m/s², the upper controller's command), ``gap`` (m, bumper to bumper; NaN
+without a vehicle in lane), ``d_safe`` (m), ``lead_speed`` (m/s, NaN without one),
+``radar_range`` (m, -1 for none), ``mode`` (``CC``/``FC``), ``holding`` (standstill
+hold), ``gear``, ``throttle`` (0..1), ``brake_pressure`` (MPa), ``position`` (m).
 """
 
 from __future__ import annotations
 
+from functools import cache
+
+import numba
 import numpy as np
 
 from ..control.acc import ACC
 from ..scenario.lead import Lead
-from ..scenario.radar import radar
+from ..scenario.radar import MAX_RANGE
 from ..vehicle import DEFAULT_DT, Vehicle
+from ._loop import CHANNELS, N_CH, closed_loop_parallel, closed_loop_serial
+
+PARALLEL_FROM = 64  # scenarios from which the multi-threaded kernel pays
 
 
-def simulate(scenarios, control_dt: float = 0.02, profile: str = "paper",
-             policy: str = "paper", fuzzy: bool = True, car: Vehicle | None = None):  # fmt: skip
-    """Run scenarios (``scenario.paper.Scenario``) together; returns a DataFrame."""
-    import pandas as pd
+@cache
+def _default_car() -> Vehicle:
+    """The built-in car, built once (a Vehicle is not changed by running it)."""
+    return Vehicle()
 
-    car = car or Vehicle()
+
+def lead_of(scenarios, d_start) -> Lead:
+    """The batch's leads; ``lead_gap0 < 0`` means the safe distance at the start."""
+    k = max(len(s.lead_times) for s in scenarios)
+    pad = lambda xs: list(xs) + [xs[-1]] * (k - len(xs))  # noqa: E731
+    gap0 = np.array([s.lead_gap0 for s in scenarios], dtype=float)
+    return Lead(
+        np.array([pad(s.lead_times) for s in scenarios], dtype=float),
+        np.array([pad(s.lead_speeds) for s in scenarios], dtype=float),
+        np.where(gap0 < 0, d_start, gap0),
+        np.array([s.lead_in for s in scenarios], dtype=float),
+        np.array([s.lead_out for s in scenarios], dtype=float),
+    )
+
+
+def run_arrays(
+    scenarios,
+    control_dt: float = 0.02,
+    profile: str = "paper",
+    fuzzy: bool = True,
+    car: Vehicle | None = None,
+    every: int = 1,
+):
+    """Run the batch; returns ``(t, rec)`` with ``rec`` of shape (B, N, len(CHANNELS)),
+    recorded every ``every`` control steps."""
+    car = car or _default_car()
     scenarios = list(scenarios)
     b = len(scenarios)
     dt = DEFAULT_DT
     sub = round(control_dt / dt)
-    if abs(sub * dt - control_dt) > 1e-9:
+    if sub < 1 or abs(sub * dt - control_dt) > 1e-9:
         raise ValueError(f"control_dt must be a multiple of the plant step {dt} s")
-    duration = max(s.duration for s in scenarios)
-    n = round(duration / control_dt)
-    state = car.initial_state(b, [s.speed0 for s in scenarios], dt=dt)
-    acc = ACC([s.set_speed for s in scenarios], control_dt, profile, policy, fuzzy)
-    k = max(len(s.lead_times) for s in scenarios)
-    pad = lambda xs: list(xs) + [xs[-1]] * (k - len(xs))  # noqa: E731
-    gap0 = np.array([s.lead_gap0 for s in scenarios])
-    d0 = acc.policy_params["standstill_gap"] + acc.policy_params["time_gap"] * state.speed
-    lead = Lead(np.array([pad(s.lead_times) for s in scenarios], dtype=float),
-                np.array([pad(s.lead_speeds) for s in scenarios], dtype=float),
-                np.where(gap0 < 0, d0, gap0), np.array([s.lead_in for s in scenarios]),
-                np.array([s.lead_out for s in scenarios]))  # fmt: skip
-    # the lead's position when it appears is set by its gap then (cut-in)
-    lead_offset = np.zeros(b)
-    appeared = np.zeros(b, dtype=bool)
-    rec = {key: np.full((b, n), np.nan) for key in
-           ("speed", "acceleration", "a_des", "gap", "d_safe", "lead_speed", "radar_range",
-            "gear", "throttle", "brake_pressure", "following")}  # fmt: skip
-    for i in range(n):
-        t = i * control_dt
-        present = lead.present(t)
-        travelled, v_lead = lead.state(t)
-        new = present & ~appeared
-        if new.any():  # place the lead gap0 ahead at the moment it enters the lane
-            lead_offset[new] = (state.position[new] + lead.gap0[new]) - travelled[new]
-            appeared |= new
-        x_lead = travelled + lead_offset
-        gap = np.where(present, x_lead - state.position, np.nan)
-        rng, rate = radar(np.nan_to_num(gap, nan=-1.0), v_lead - state.speed, present)
-        a_des = acc.step(rng, rate, state.speed, state.acceleration)
-        # lower controller and plant over the control step: one compiled call
-        th = car.follow(state, a_des, sub * dt, dt=dt, every=sub)["throttle_command"][:, -1]
-        values = {
-            "speed": state.speed, "acceleration": state.acceleration, "a_des": a_des,
-            "gap": gap, "d_safe": acc.d_safe, "lead_speed": np.where(present, v_lead, np.nan),
-            "radar_range": rng, "gear": state.gear, "throttle": th,
-            "brake_pressure": state.brake_pressure, "following": acc.following,
-        }  # fmt: skip
-        for key, val in values.items():
-            rec[key][:, i] = val
-    t = (np.arange(n) + 1) * control_dt
+    if not every >= 1:
+        raise ValueError("every must be >= 1")
+    n = round(max(s.duration for s in scenarios) / control_dt)
+    state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
+    acc = ACC(
+        [s.set_speed for s in scenarios], control_dt, profile, [s.policy for s in scenarios], fuzzy
+    )
+    lead = lead_of(scenarios, acc.policy(state.speed))
+    rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
+    parallel = b >= PARALLEL_FROM
+    kernel = closed_loop_parallel if parallel else closed_loop_serial
+    nchunks = min(b, 8 * numba.get_num_threads()) if parallel else 1
+    kernel(
+        state.S,
+        state.I,
+        state.Q,
+        state.O,
+        state.C,
+        acc.A,
+        acc.R,
+        acc.G,
+        acc.Kc,
+        *acc.plans,
+        lead.times,
+        lead.speeds,
+        lead._travelled,
+        lead.gap0,
+        lead.t_in,
+        lead.t_out,
+        MAX_RANGE,
+        n,
+        control_dt,
+        sub,
+        dt,
+        car._pv(dt),
+        car.lv,
+        car.maps,
+        car.coast,
+        every,
+        nchunks,
+        rec,
+    )
+    return np.arange(rec.shape[1]) * every * control_dt, rec
+
+
+def simulate(
+    scenarios,
+    control_dt: float = 0.02,
+    profile: str = "paper",
+    fuzzy: bool = True,
+    car: Vehicle | None = None,
+):
+    """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
+    its own safe-distance policy, under one saturation ``profile``; returns a DataFrame
+    (columns in the module doc). ``fuzzy=False`` runs the fixed-gain PID baseline."""
+    import pandas as pd
+
+    scenarios = list(scenarios)
+    t, rec = run_arrays(scenarios, control_dt, profile, fuzzy, car)
     frames = []
     for j, s in enumerate(scenarios):
-        keep = t <= s.duration + 1e-9
+        keep = t < s.duration - 1e-9
         data = {"scenario": s.name, "t": t[keep]}
-        data.update({key: rec[key][j, keep] for key in rec})
+        data.update({key: rec[j, keep, k] for k, key in enumerate(CHANNELS)})
         frame = pd.DataFrame(data)
-        frame["mode"] = np.where(frame.pop("following") > 0, "FC", "CC")
+        frame["mode"] = np.where(frame.pop("following") > 0.5, "FC", "CC")
+        frame["holding"] = frame["holding"] > 0.5
+        frame["gear"] = frame["gear"].astype(int)
         frames.append(frame)
     return pd.concat(frames, ignore_index=True)

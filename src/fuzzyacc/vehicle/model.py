@@ -202,6 +202,27 @@ class Vehicle:
         Q = np.full((batch, lag), float(brake_pressure))
         return VehicleState(S, I, Q, np.zeros((batch, K.O_N)), np.zeros((batch, L.C_N)))
 
+    def cruising_state(
+        self, batch: int = 1, speed=0.0, dt: float = DEFAULT_DT, settle: float = 5.0
+    ) -> VehicleState:
+        """Cars cruising steadily at ``speed`` (m/s): the lower controller has held
+        ``a_des = 0`` for ``settle`` seconds (throttle, converter and its integral at
+        their road-load values), then speed and position are set back to ``speed`` and 0,
+        and the engine to the speed the wheels give (exact with lock-up closed). Without
+        this a run opens with the powertrain's own start-up transient (throttle rising
+        from zero, a kick-down), which no driver hands over to an ACC."""
+        state = self.initial_state(batch, speed, dt)
+        v0 = state.S[:, K.S_V].copy()
+        if settle > 0:
+            self.follow(state, 0.0, settle, dt=dt, every=round(settle / dt))
+        drift = np.where(state.S[:, K.S_V] > 0, v0 / np.maximum(state.S[:, K.S_V], 1e-9), 1.0)
+        locked = state.I[:, K.I_LOCKED] == 1
+        state.S[:, K.S_WE] = np.where(locked, state.S[:, K.S_WE] * drift, state.S[:, K.S_WE])
+        state.S[:, K.S_V] = v0
+        state.S[:, K.S_X] = 0.0
+        state.S[:, K.S_A] = 0.0
+        return state
+
     # -- stepping ---------------------------------------------------------------------
     def step(
         self,

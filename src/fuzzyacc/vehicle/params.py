@@ -13,11 +13,11 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..errors import FormatError
 from ..files import read_text
+from ..validate import load_yaml, validate
 
 Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
@@ -191,26 +191,9 @@ class VehicleParams(_Strict):
         return self
 
 
-def _where(err: dict) -> str:
-    return ".".join(str(p) for p in err["loc"]) or "file"
-
-
 def parse_vehicle(data, path="<data>") -> VehicleParams:
     """Validate a mapping of parameters; errors name the file and the field."""
-    if not isinstance(data, dict):
-        raise FormatError(path, None, "file: must be a mapping of parameters")
-    try:
-        return VehicleParams.model_validate(data)
-    except ValidationError as err:
-        first = err.errors()[0]
-        msg = first["msg"].removeprefix("Value error, ")
-        got = first.get("input")
-        extra = (
-            f", got {got!r}"
-            if first["type"] != "missing" and not isinstance(got, dict | list)
-            else ""
-        )
-        raise FormatError(path, None, f"{_where(first)}: {msg}{extra}") from None
+    return validate(VehicleParams, data, path)
 
 
 def load_vehicle(spec: str | Path = "c-class-hatchback") -> VehicleParams:
@@ -223,9 +206,4 @@ def load_vehicle(spec: str | Path = "c-class-hatchback") -> VehicleParams:
         if not target.is_file():
             raise FormatError(spec, None, "no such vehicle file or built-in vehicle")
         text, where = target.read_text(encoding="utf-8"), f"fuzzyacc:data/vehicles/{spec}.yaml"
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        raise FormatError(where, mark.line + 1 if mark else None, "not valid YAML") from None
-    return parse_vehicle(data, where)
+    return parse_vehicle(load_yaml(text, where), where)

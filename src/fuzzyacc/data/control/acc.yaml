@@ -27,20 +27,36 @@ safe_distance:
     time_gap: 3.42
 # Fuzzy PIDs: K = K0 + scale * dK, dK from the fuzzy engine on the normalised universe
 # [-3, 3]; inputs are mapped there by input_scale (quantisation gains), clipped at the
-# ends. The paper gives none of these numbers: they are chosen here [est] and tuned on
-# the paper's scenarios (docs/control.md).
+# ends. The paper gives none of these numbers: they were chosen by a random search over
+# closed-loop runs of the paper's tests and stop and go (docs/control.md) [fit].
 cruise:                  # CC: speed error e = v_set - v (m/s), its rate ec (m/s^2)
   engine: cc-liu
-  input_scale: [0.3, 1.5]        # 10 m/s and 2 m/s^2 reach the universe's ends
-  base_gains: [0.12, 0.02, 0.0]  # Kp (1/s), Ki (1/s^2), Kd (-)
-  output_scale: [0.02, 0.003, 0.0]
-  integral_band: 1.5             # m/s: the integral acts near the set speed only
+  input_scale: [0.3, 0.3]        # 10 m/s and 10 m/s^2 reach the universe's ends
+  base_gains: [0.74, 0.37, 0.1]  # Kp (1/s), Ki (1/s^2), Kd (-)
+  output_scale: [0.12, 0.07, 0.03]  # +-0.36, +-0.21, +-0.09 at the universe's ends
+  integral_band: 1.0             # m/s: the integral acts near the set speed only
+  command_limits: [-0.85, 1.6]   # m/s^2: cruise comfort limits (docs/control.md)
 following:               # FC: spacing deviation E2 = d - d_safe (m), Vr = v_lead - v (m/s)
   engine: fc-paper
-  input_scale: [0.1, 0.5]        # 30 m and 6 m/s reach the universe's ends
-  base_gains: [0.03, 0.002, 0.6] # Kp (1/s^2), Ki (1/s^3), Kd (1/s)
-  output_scale: [0.005, 0.0005, 0.05]
+  input_scale: [0.0208, 0.208]   # 144 m and 14.4 m/s reach the universe's ends
+  base_gains: [0.0884, 0.0009, 0.468]  # Kp (1/s^2), Ki (1/s^3), Kd (1/s): damping ~0.6
+  output_scale: [0.0071, 0.0001, 0.112]  # at the ends: Kp +-24 %, Ki +-33 %, Kd +-72 %
   integral_band: 5.0             # m: the integral acts near the safe distance only
 # bumpless transfer: the controller taking over starts from the applied command and the
 # difference fades with this time constant (s) [est]
 transfer_time_constant: 1.5
+# stop and go: below stop_speed behind a lead slower than go_speed the car holds with
+# hold_accel (brakes on: no creep on the converter's idle torque); the lead moving off
+# faster than go_speed releases it [est]
+standstill:
+  stop_speed: 0.3        # m/s
+  go_speed: 1.0          # m/s
+  hold_accel: -1.5       # m/s^2
+# closing in, the command is never above the constant deceleration that removes the
+# closing speed before the gap falls to the standstill gap, -Vr^2 / (2 (d - d0)): the
+# kinematic floor production ACCs keep under their comfort controller [est]
+kinematic_floor: true
+lead_accel_time_constant: 0.5  # s: filter of the lead's estimated acceleration [est]
+# the floor rises by these per m/s of opening speed and per m of gap beyond the safe
+# distance, so it acts only on a real threat and never switches on with a jump [est]
+floor_relaxation: [1.0, 0.2]   # 1/s, 1/s^2

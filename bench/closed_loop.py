@@ -1,0 +1,94 @@
+"""Benchmark: the closed loop (fuzzy-PID ACC over the full powertrain) on the batch axis.
+
+- ``paper_fc_follow_s``: wall time of ``simulate([paper-fc-follow])`` after warm-up, the
+  whole user-level call (settling the car, the run, the DataFrame). Goal < 50 ms.
+- ``batch10000_vehicle_s_per_s``: simulated vehicle-seconds per wall second for 10,000
+  randomised 70 s follow scenarios (metrics-sized record: one sample a second). Goal
+  > 5*10^4 on this 2-core machine.
+- Beside them, measured in the same run: the same batch with the fixed-gain PID (no
+  fuzzy engines) and the plant with its lower controller alone, which show where the
+  time goes.
+
+Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numba
+import numpy as np
+
+from _timing import timed
+from fuzzyacc.scenario.paper import PAPER
+from fuzzyacc.scenario.scenario import Scenario
+from fuzzyacc.sim.closed_loop import run_arrays, simulate
+from fuzzyacc.vehicle import Vehicle
+
+DURATION = 70.0
+GOAL_SINGLE_S = 0.050
+GOAL_BATCH = 5e4
+BATCH = 10_000
+
+
+def random_follow(n: int, seed: int = 0) -> list[Scenario]:
+    """Follow tests: a lead changing speed at random every 10 s (ramps at up to
+    +-1.5 m/s²) from 10-30 m/s; the host starts at the lead's speed at its safe distance."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for i in range(n):
+        v = [rng.uniform(10, 30)]
+        times = [0.0]
+        for k in range(1, 7):
+            ramp = rng.uniform(3, 8)
+            target = float(np.clip(v[-1] + rng.uniform(-10, 10), 3, 35))
+            times += [10.0 * k, 10.0 * k + max(ramp, abs(target - v[-1]) / 1.5)]
+            v += [v[-1], target]
+        out.append(Scenario(f"follow-{i}", DURATION, v[0], 36.0, times, v, -1.0, 0.0))
+    return out
+
+
+def main() -> None:
+    follow = PAPER["paper-fc-follow"]
+    simulate([follow])  # compile / load the kernels
+    single = timed(lambda: simulate([follow]), 5)
+    scenarios = random_follow(BATCH)
+    every = 50  # one sample a second
+    run_arrays(scenarios[:200], every=every)
+    run_arrays(scenarios[:200], every=every, fuzzy=False)
+    batch = timed(lambda: run_arrays(scenarios, every=every), 1)
+    batch_pid = timed(lambda: run_arrays(scenarios, every=every, fuzzy=False), 1)
+    car = Vehicle()
+    plant = timed(
+        lambda: car.follow(
+            car.initial_state(BATCH, 20.0), 0.0, DURATION, every=round(DURATION / 0.004)
+        ),
+        1,
+    )
+    rate = BATCH * DURATION / batch
+    result = {
+        "paper_fc_follow_s": single,
+        "batch10000_vehicle_s_per_s": rate,
+        "batch10000_pid_vehicle_s_per_s": BATCH * DURATION / batch_pid,
+        "batch10000_plant_only_vehicle_s_per_s": BATCH * DURATION / plant,
+        "threads": numba.get_num_threads(),
+    }
+    print(f"{numba.get_num_threads()} threads; control 50 Hz, plant 250 Hz, exact centroids")
+    print(
+        f"paper-fc-follow alone:  {single * 1e3:8.1f} ms  (goal < 50 ms: "
+        f"{'met' if single < GOAL_SINGLE_S else 'missed'}, ratio {single / GOAL_SINGLE_S:.2f})"
+    )
+    print(
+        f"batch of {BATCH}, fuzzy PID:  {rate:10.4g} vehicle-s/s  (goal 5e4: ratio "
+        f"{rate / GOAL_BATCH:.2f})"
+    )
+    print(f"same batch, fixed PID:    {result['batch10000_pid_vehicle_s_per_s']:10.4g} vehicle-s/s")
+    print(
+        f"plant + lower controller: {result['batch10000_plant_only_vehicle_s_per_s']:10.4g} "
+        "vehicle-s/s (no upper controller)"
+    )
+    print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,343 @@
+"""Compiled upper controller: one implementation, called by :class:`~.acc.ACC` step by
+step and by the closed-loop kernel of :mod:`fuzzyacc.sim` for whole runs.
+
+State, per-row parameters and settings are float arrays with named columns (below), so
+a batch of cars steps in one call and no Python object sits in the inner loop. A step
+is two halves around the fuzzy engines: :func:`prepare` writes the engines' inputs,
+the engines evaluate the batch, :func:`finish` schedules the gains, runs the PIDs, the
+mode switch, the kinematic floor, the standstill hold and the saturation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from ..fuzzy._kernels import fast_eval_serial
+
+_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
+# inlined at numba level: passing the engines' plans (tuples of arrays) through a call
+# costs a reference count per array, per call
+_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+
+# ACC state, per row: the two PIDs (integral, filtered measurement, its rate, primed),
+# then the switch, hold, transfer and lead-tracking state; E1..GAINED carry values from
+# prepare to finish within a step
+(
+    A_CC_INT,
+    A_CC_FILT,
+    A_CC_RATE,
+    A_CC_PRIMED,
+    A_FC_INT,
+    A_FC_FILT,
+    A_FC_RATE,
+    A_FC_PRIMED,
+    A_PREV,
+    A_FOLLOW,
+    A_HOLD,
+    A_DSAFE,
+    A_CC_OFF,
+    A_FC_OFF,
+    A_VR_PREV,
+    A_LEAD_ACC,
+    A_E1,
+    A_E2,
+    A_RNG,
+    A_VR,
+    A_GAINED,
+    A_N,
+) = range(22)
+A_CC, A_FC = A_CC_INT, A_FC_INT  # first column of each PID's state
+
+# per-row parameters: set speed (m/s) and the safe-distance policy
+R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
+
+# settings shared by the batch
+(
+    G_DT,
+    G_FADE,
+    G_LEAD_ALPHA,
+    G_RELAX_V,
+    G_RELAX_E,
+    G_STOP_V,
+    G_GO_V,
+    G_HOLD_A,
+    G_FLOOR,
+    G_AMIN,
+    G_AMAX,
+    G_JLO,
+    G_JHI,
+    G_VLO,
+    G_VHI,
+    G_FUZZY,
+    G_N,
+) = range(17)
+
+# per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
+# limits, command limits, integral band, derivative filter factor, universe limits
+(
+    KC_S1,
+    KC_S2,
+    KC_K0,
+    KC_SC,
+    KC_KMIN,
+    KC_KMAX,
+    KC_UMIN,
+    KC_UMAX,
+    KC_BAND,
+    KC_ALPHA,
+    KC_LO,
+    KC_HI,
+    KC_N,
+) = (0, 1, 2, 5, 8, 11, 14, 15, 16, 17, 18, 19, 20)
+CC, FC = 0, 1
+
+
+@_fn
+def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band):
+    """One step of the PID whose state starts at column ``c`` of row ``b``: derivative
+    on the filtered measurement, integral separation, conditional-integration
+    anti-windup. Returns the clipped output."""
+    primed = A[b, c + 3] > 0.5
+    prev = A[b, c + 1] if primed else meas
+    filt = prev + alpha * (meas - prev)
+    rate = (filt - prev) / dt if primed else 0.0
+    A[b, c + 1] = filt
+    A[b, c + 2] = rate
+    A[b, c + 3] = 1.0
+    p_and_d = kp * error - kd * rate
+    cand = A[b, c] + (ki * error * dt if abs(error) <= band else 0.0)
+    u = p_and_d + cand
+    if not ((u > umax and error > 0.0) or (u < umin and error < 0.0)):
+        A[b, c] = cand
+    return min(max(p_and_d + A[b, c], umin), umax)
+
+
+@_fn
+def safe_distance_row(R, b, v, vr, a):
+    """``d0 + h v`` with ``h = h0 - c_vr Vr - c_a a`` clipped to [h_min, h_max] (m)."""
+    h = R[b, R_H] - R[b, R_CVR] * vr - R[b, R_CA] * a
+    h = min(max(h, R[b, R_HMIN]), R[b, R_HMAX])
+    return R[b, R_D0] + h * v
+
+
+@_fn
+def jerk_step(v, dt, jlo, jhi, vlo, vhi):
+    """Largest change of the command in one step (m/s²) under the jerk limit."""
+    if math.isinf(jlo) and math.isinf(jhi):
+        return math.inf
+    if v <= vlo:
+        return jlo * dt
+    if v >= vhi:
+        return jhi * dt
+    return (jlo + (jhi - jlo) * (v - vlo) / (vhi - vlo)) * dt
+
+
+@_fn
+def saturate(a, prev, v, G):
+    """The profile's bounds, then its jerk limit relative to ``prev``."""
+    a = min(max(a, G[G_AMIN]), G[G_AMAX])
+    step = jerk_step(v, G[G_DT], G[G_JLO], G[G_JHI], G[G_VLO], G[G_VHI])
+    return min(max(a, prev - step), prev + step)
+
+
+@_fn
+def kinematic_floor(rng, vr, a_lead, d0):
+    """``min(a_lead, 0) - Vr² / (2 (d - d0))`` closing in, ``min(a_lead, 0)`` otherwise;
+    -inf inside the standstill gap while closing (m/s²)."""
+    base = min(a_lead, 0.0)
+    if vr >= 0.0:
+        return base
+    room = rng - d0
+    if room <= 0.0:
+        return -math.inf
+    return base - vr * vr / (2.0 * room)
+
+
+@_fn
+def scheduled_gain(Kc, c, k, dk, fuzzy):
+    """Gain ``k`` (0: Kp, 1: Ki, 2: Kd) of controller ``c``: ``K0 + scale dK`` clipped
+    to its limits; the base gain when not ``fuzzy``."""
+    g = Kc[c, KC_K0 + k] + (Kc[c, KC_SC + k] * dk if fuzzy else 0.0)
+    return min(max(g, Kc[c, KC_KMIN + k]), Kc[c, KC_KMAX + k])
+
+
+@_fn
+def _to_universe(Kc, c, s, x):
+    return min(max(x * Kc[c, s], Kc[c, KC_LO]), Kc[c, KC_HI])
+
+
+@_fn
+def prepare(A, R, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
+    """First half of a step for row ``b``: errors, safe distance, and the fuzzy inputs
+    (row ``j`` of ``xcc``, ``xfc``) on the engines' universes."""
+    target = rng >= 0.0
+    vr = range_rate if target else 0.0
+    e1 = R[b, R_VSET] - v
+    d_safe = safe_distance_row(R, b, v, vr, a)
+    e2 = rng - d_safe if target else 0.0
+    gained = target and A[b, A_FOLLOW] < 0.5
+    if gained:  # a new target: the spacing error starts here, not from a jump
+        A[b, A_FC_FILT] = -e2
+    A[b, A_E1] = e1
+    A[b, A_E2] = e2
+    A[b, A_RNG] = rng
+    A[b, A_VR] = vr
+    A[b, A_GAINED] = 1.0 if gained else 0.0
+    A[b, A_DSAFE] = d_safe
+    xcc[j, 0] = _to_universe(Kc, CC, KC_S1, e1)
+    xcc[j, 1] = _to_universe(Kc, CC, KC_S2, -a)
+    xfc[j, 0] = _to_universe(Kc, FC, KC_S1, e2)
+    xfc[j, 1] = _to_universe(Kc, FC, KC_S2, vr)
+
+
+@_fn
+def _controller(A, Kc, G, b, c, col, error, meas, dk, j):
+    fuzzy = G[G_FUZZY] > 0.5
+    kp = scheduled_gain(Kc, c, 0, dk[j, 0], fuzzy)
+    ki = scheduled_gain(Kc, c, 1, dk[j, 1], fuzzy)
+    kd = scheduled_gain(Kc, c, 2, dk[j, 2], fuzzy)
+    return pid_update(
+        A,
+        b,
+        col,
+        error,
+        meas,
+        kp,
+        ki,
+        kd,
+        G[G_DT],
+        Kc[c, KC_ALPHA],
+        Kc[c, KC_UMIN],
+        Kc[c, KC_UMAX],
+        Kc[c, KC_BAND],
+    )
+
+
+@_fn
+def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
+    """Second half of a step for row ``b``: the desired acceleration (m/s²)."""
+    e1, e2, rng, vr = A[b, A_E1], A[b, A_E2], A[b, A_RNG], A[b, A_VR]
+    target = rng >= 0.0
+    gained = A[b, A_GAINED] > 0.5
+    lost = (not target) and A[b, A_FOLLOW] > 0.5
+    i_cc, i_fc = A[b, A_CC_INT], A[b, A_FC_INT]
+    a_cc = _controller(A, Kc, G, b, CC, A_CC, e1, v, dkcc, j)
+    a_fc = _controller(A, Kc, G, b, FC, A_FC, e2, -e2, dkfc, j)
+    # standstill: hold behind a stopped lead; the lead moving off releases the hold
+    lead_speed = v + vr
+    stop = target and v < G[G_STOP_V] and lead_speed < G[G_GO_V]
+    go = (not target) or lead_speed >= G[G_GO_V]
+    holding = A[b, A_HOLD] > 0.5
+    released = holding and go
+    holding = (holding and not go) or stop
+    A[b, A_HOLD] = 1.0 if holding else 0.0
+    if G[G_FLOOR] > 0.5:
+        # the lead's acceleration as a radar tracker estimates it: the range rate's rate
+        # (filtered) plus the host's own; the floor relaxes as the gap opens or exceeds
+        # the safe distance, so it never switches on with a jump
+        raw = (0.0 if gained else (vr - A[b, A_VR_PREV]) / G[G_DT]) + a
+        lead_acc = 0.0 if gained else A[b, A_LEAD_ACC] + G[G_LEAD_ALPHA] * (raw - A[b, A_LEAD_ACC])
+        A[b, A_LEAD_ACC] = lead_acc
+        if target:
+            floor = kinematic_floor(rng, vr, lead_acc, R[b, R_D0])
+            floor += G[G_RELAX_V] * max(vr, 0.0) + G[G_RELAX_E] * max(e2, 0.0)
+            a_fc = min(a_fc, floor)  # before the transfer: it too starts bumplessly
+    # bumpless transfer: the controller taking over starts from the applied command,
+    # and the difference fades with the transfer time constant
+    a_prev = A[b, A_PREV]
+    if gained:
+        A[b, A_FC_OFF] = a_prev - a_fc
+    elif released:  # the brakes let go: pull away from rest, not from the holding command
+        A[b, A_FC_OFF] = max(a_prev, 0.0) - a_fc
+    else:
+        A[b, A_FC_OFF] *= G[G_FADE]
+    if lost:
+        A[b, A_CC_OFF] = a_prev - a_cc
+    else:
+        A[b, A_CC_OFF] *= G[G_FADE]
+    a_fc += A[b, A_FC_OFF]
+    a_cc += A[b, A_CC_OFF]
+    A[b, A_VR_PREV] = vr
+    # min(a_CC, a_FC) with a target; the controller not in charge holds its integral
+    fc_in_charge = target and a_fc <= a_cc
+    if fc_in_charge:
+        A[b, A_CC_INT] = i_cc
+    if (not fc_in_charge) or holding:
+        A[b, A_FC_INT] = i_fc
+    command = a_fc if fc_in_charge else a_cc
+    if holding:
+        command = G[G_HOLD_A]
+    command = saturate(command, a_prev, v, G)
+    A[b, A_FOLLOW] = 1.0 if target else 0.0
+    A[b, A_PREV] = command
+    return command
+
+
+@_inline
+def step_rows(
+    A,
+    R,
+    G,
+    Kc,
+    cc_plan,
+    cc_cmax,
+    fc_plan,
+    fc_cmax,
+    lo,
+    hi,
+    rng,
+    rate,
+    v,
+    a,
+    xcc,
+    xfc,
+    dkcc,
+    dkfc,
+    out,
+):
+    """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``."""
+    for b in range(lo, hi):
+        j = b - lo
+        prepare(A, R, Kc, b, rng[j], rate[j], v[j], a[j], xcc, xfc, j)
+    if G[G_FUZZY] > 0.5:
+        fast_eval_serial(xcc, *cc_plan, cc_cmax, 1, dkcc)
+        fast_eval_serial(xfc, *fc_plan, fc_cmax, 1, dkfc)
+    for b in range(lo, hi):
+        j = b - lo
+        out[j] = finish(A, R, G, Kc, b, v[j], a[j], dkcc, dkfc, j)
+
+
+def scratch(rows: int):
+    """Work arrays of :func:`step_rows` for ``rows`` rows."""
+    return (np.zeros((rows, 2)), np.zeros((rows, 2)), np.zeros((rows, 3)), np.zeros((rows, 3)))
+
+
+# -- batch entry points for the Python classes (the same per-row code) ------------------
+@_fn
+def pid_batch(st, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, out):
+    for b in range(st.shape[0]):
+        out[b] = pid_update(
+            st, b, 0, error[b], meas[b], kp[b], ki[b], kd[b], dt, alpha, umin[b], umax[b], band
+        )
+
+
+@_fn
+def safe_distance_batch(R, v, vr, a, out):
+    for b in range(R.shape[0]):
+        out[b] = safe_distance_row(R, b, v[b], vr[b], a[b])
+
+
+@_fn
+def saturate_batch(a, prev, v, G, out):
+    for b in range(a.shape[0]):
+        out[b] = saturate(a[b], prev[b], v[b], G)
+
+
+@_fn
+def gains_batch(Kc, c, dk, fuzzy, out):
+    for b in range(dk.shape[0]):
+        for k in range(3):
+            out[b, k] = scheduled_gain(Kc, c, k, dk[b, k], fuzzy)

@@ -1,0 +1,48 @@
+"""Figures of closed-loop runs: speeds, accelerations with the command, gap with the
+safe distance (the panels of the paper's Figures 16, 17, 19 and 20)."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..metrics.run import smoothed_acceleration
+from ..units import ms_to_kmh
+
+
+def run_figure(frame, scenario, title: str, profile=None) -> Figure:
+    """Speed, acceleration and (with a lead) gap panels of one scenario's run.
+
+    ``frame``: its rows of :func:`fuzzyacc.sim.simulate`; ``profile``: the saturation
+    profile, whose limits are drawn.
+    """
+    t = frame["t"].to_numpy()
+    has_lead = np.isfinite(frame["gap"].to_numpy()).any()
+    fig = Figure(figsize=(8, 8.4 if has_lead else 6), layout="constrained")
+    axes = fig.subplots(3 if has_lead else 2, 1, sharex=True)
+    fig.suptitle(title)
+    ax = axes[0]
+    ax.plot(t, ms_to_kmh(frame["speed"]), label="host")
+    if has_lead:
+        ax.plot(t, ms_to_kmh(frame["lead_speed"]), "--", label="vehicle ahead")
+    ax.axhline(ms_to_kmh(scenario.set_speed), color="grey", lw=0.8, ls=":", label="set speed")
+    ax.set(ylabel="speed (km/h)")
+    ax.legend(loc="best", fontsize=8)
+    ax = axes[1]
+    ax.plot(t, smoothed_acceleration(t, frame["speed"].to_numpy()), label="host (0.5 s mean)")
+    ax.plot(t, frame["a_des"], lw=0.9, label="desired (a_des)")
+    if profile is not None:
+        for limit in (profile.a_min, profile.a_max):
+            ax.axhline(limit, color="grey", lw=0.8, ls=":")
+    ax.set(ylabel="acceleration (m/s²)")
+    ax.legend(loc="best", fontsize=8)
+    if has_lead:
+        ax = axes[2]
+        ax.plot(t, frame["gap"], label="gap")
+        ax.plot(t, frame["d_safe"].where(frame["gap"].notna()), "--", label="safe distance")
+        ax.set(ylabel="distance (m)")
+        ax.legend(loc="best", fontsize=8)
+    axes[-1].set(xlabel="time (s)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    return fig

@@ -1,0 +1,39 @@
+"""Stop and go: the lead brakes at 2 m/s² from 50 km/h to a stop, stands, pulls away."""
+
+import numpy as np
+import pytest
+
+from fuzzyacc.scenario.library import resolve
+from fuzzyacc.sim.closed_loop import simulate
+
+LEAD_STOPS, LEAD_GOES = 11.944, 26.944  # s, from the scenario file
+
+
+@pytest.fixture(scope="module", params=["paper", "iso15622"])
+def run(request):
+    scenario = resolve("stop-and-go")[0][0]
+    assert scenario.lead_speeds[2] == 0.0 and scenario.lead_times[2] == LEAD_STOPS
+    return simulate([scenario], profile=request.param)
+
+
+def test_stops_two_to_five_metres_behind_without_collision(run):
+    assert np.nanmin(run.gap) > 0
+    stopped = run[(run.t > LEAD_STOPS) & (run.t < LEAD_GOES) & (run.speed == 0.0)]
+    assert len(stopped) > 0.5 * (LEAD_GOES - LEAD_STOPS) / 0.02  # stopped most of the stand
+    assert 2.0 <= stopped.gap.min() and stopped.gap.max() <= 5.0
+
+
+def test_holds_without_creeping(run):
+    still = run[(run.t > LEAD_STOPS) & (run.t < LEAD_GOES) & (run.speed == 0.0)]
+    assert still.holding.all() and (still.brake_pressure > 0).all()
+    assert still.position.max() - still.position.min() < 1e-6  # not a millimetre
+
+
+def test_follows_the_lead_off(run):
+    after = run[run.t > LEAD_GOES]
+    assert not after.holding.iloc[-1]
+    moving = after[after.speed > 1.0]
+    assert moving.t.iloc[0] < LEAD_GOES + 3.0  # pulls away within 3 s of the lead
+    end = run.iloc[-1]
+    assert end.speed == pytest.approx(end.lead_speed, abs=1.0)  # and follows at its speed
+    assert end.gap == pytest.approx(end.d_safe, rel=0.15)
