@@ -161,3 +161,15 @@ def test_run_bad_scenario_one_line_status_2_nothing_written(tmp_path, text, mess
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and message in proc.stderr, proc.stderr
     assert "Traceback" not in proc.stderr and not out.exists()
+
+
+def test_run_with_a_settings_file_and_its_errors(tmp_path):
+    good = tmp_path / "gentle.yaml"
+    good.write_text("following: {base_gains: [0.03, 0.0, 0.3]}\n")
+    assert main(["run", "paper-fc-cutin", "--settings", str(good),
+                 "--json", str(tmp_path / "m.jsonl")]) == 0  # fmt: skip
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("following: {base_gain: [0.03, 0.0, 0.3]}\n")
+    proc = run("run", "paper-fc-cutin", "--settings", str(bad))
+    assert proc.returncode == 2 and "bad.yaml: following.base_gain: Extra inputs" in proc.stderr
+    assert proc.stderr.count("\n") == 1

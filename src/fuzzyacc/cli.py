@@ -178,6 +178,7 @@ def cmd_run(args) -> None:
     import pandas as pd
 
     from .control.saturation import load_profiles
+    from .control.settings import load_settings
     from .metrics.reference import reference_table
     from .metrics.run import run_metrics
     from .report.run import run_figure
@@ -185,9 +186,13 @@ def cmd_run(args) -> None:
     from .sim.closed_loop import simulate
 
     cases = resolve(args.scenario)  # every file is checked before anything is written
-    profile = load_profiles()[args.profile]
+    settings = load_settings(args.settings)
+    profile = load_profiles(settings)[args.profile]
     runs = simulate(
-        [s for s, _ in cases], profile=args.profile, fuzzy=args.controller == "fuzzy-pid"
+        [s for s, _ in cases],
+        profile=args.profile,
+        fuzzy=args.controller == "fuzzy-pid",
+        settings=settings,
     )
     rows = []
     for scenario, _ in cases:
@@ -281,6 +286,7 @@ def parser() -> argparse.ArgumentParser:
         help="fuzzy-pid (default) or the fixed-gain pid baseline",
     )
     r.add_argument("--trace", action="store_true", help="also write the time series (--out)")
+    r.add_argument("--settings", help="controller settings file merged over the shipped ones")
     r.set_defaults(func=cmd_run)
     f = sub.add_parser("fuzzy", help="work with fuzzy engines (.yaml, .fll, .fis, built-in)")
     fs = f.add_subparsers(dest="fuzzy_command", required=True)

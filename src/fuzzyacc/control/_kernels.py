@@ -76,7 +76,8 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
 ) = range(17)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
-# limits, command limits, integral band, derivative filter factor, universe limits
+# limits, command limits, integral band, derivative filter factor, the two inputs'
+# universes (lower and upper end of input 1, then of input 2)
 (
     KC_S1,
     KC_S2,
@@ -88,10 +89,9 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     KC_UMAX,
     KC_BAND,
     KC_ALPHA,
-    KC_LO,
-    KC_HI,
+    KC_RANGE,
     KC_N,
-) = (0, 1, 2, 5, 8, 11, 14, 15, 16, 17, 18, 19, 20)
+) = (0, 1, 2, 5, 8, 11, 14, 15, 16, 17, 18, 22)
 CC, FC = 0, 1
 
 
@@ -165,8 +165,10 @@ def scheduled_gain(Kc, c, k, dk, fuzzy):
 
 
 @_fn
-def _to_universe(Kc, c, s, x):
-    return min(max(x * Kc[c, s], Kc[c, KC_LO]), Kc[c, KC_HI])
+def _to_universe(Kc, c, k, x):
+    """Input ``k`` (0 or 1) of controller ``c`` scaled onto its universe, clipped."""
+    lo = Kc[c, KC_RANGE + 2 * k]
+    return min(max(x * Kc[c, KC_S1 + k], lo), Kc[c, KC_RANGE + 2 * k + 1])
 
 
 @_fn
@@ -187,10 +189,10 @@ def prepare(A, R, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     A[b, A_VR] = vr
     A[b, A_GAINED] = 1.0 if gained else 0.0
     A[b, A_DSAFE] = d_safe
-    xcc[j, 0] = _to_universe(Kc, CC, KC_S1, e1)
-    xcc[j, 1] = _to_universe(Kc, CC, KC_S2, -a)
-    xfc[j, 0] = _to_universe(Kc, FC, KC_S1, e2)
-    xfc[j, 1] = _to_universe(Kc, FC, KC_S2, vr)
+    xcc[j, 0] = _to_universe(Kc, CC, 0, e1)
+    xcc[j, 1] = _to_universe(Kc, CC, 1, -a)
+    xfc[j, 0] = _to_universe(Kc, FC, 0, e2)
+    xfc[j, 1] = _to_universe(Kc, FC, 1, vr)
 
 
 @_fn
@@ -334,6 +336,13 @@ def safe_distance_batch(R, v, vr, a, out):
 def saturate_batch(a, prev, v, G, out):
     for b in range(a.shape[0]):
         out[b] = saturate(a[b], prev[b], v[b], G)
+
+
+@_fn
+def universe_batch(Kc, c, x1, x2, out):
+    for b in range(x1.shape[0]):
+        out[b, 0] = _to_universe(Kc, c, 0, x1[b])
+        out[b, 1] = _to_universe(Kc, c, 1, x2[b])
 
 
 @_fn

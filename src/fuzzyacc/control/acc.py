@@ -17,10 +17,10 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as K
-from .fuzzy_pid import FuzzyPID, FuzzyPIDSettings
+from .fuzzy_pid import FuzzyPID
 from .safe_distance import SafeDistance
 from .saturation import load_profiles
-from .settings import acc_settings
+from .settings import shipped_settings
 
 
 def kinematic_floor(radar_range, range_rate, lead_accel, standstill_gap) -> np.ndarray:
@@ -46,6 +46,8 @@ class ACC:
     profile : saturation profile name (``paper``, ``iso15622``)
     policy : safe-distance policy name, one for all or one per row
     fuzzy : schedule the gains with the fuzzy engines (False: the base gains)
+    settings : :class:`.settings.ACCSettings` (``load_settings(file)``); the shipped ones
+        by default
     """
 
     def __init__(
@@ -55,19 +57,23 @@ class ACC:
         profile: str = "paper",
         policy="constant-time-gap",
         fuzzy: bool = True,
+        settings=None,
     ):
         set_speed = np.atleast_1d(np.asarray(set_speed, dtype=float))
         b = set_speed.size
         self.dt = dt
-        self.profile = load_profiles()[profile]
+        self.settings = settings = settings or shipped_settings()
+        self.profile = load_profiles(settings)[profile]
         names = [policy] * b if isinstance(policy, str) else list(policy)
-        self.policy = SafeDistance.of(names)
+        self.policy = SafeDistance.of(names, settings)
         lo, hi = self.profile.a_min, self.profile.a_max
-        self.cc = FuzzyPID(FuzzyPIDSettings.shipped("cruise"), dt, lo, hi, fixed=not fuzzy)
-        self.fc = FuzzyPID(FuzzyPIDSettings.shipped("following"), dt, lo, hi, fixed=not fuzzy)
+        self.cc, self.fc = (
+            FuzzyPID(getattr(settings, which), settings.engine(which), dt, lo, hi, fixed=not fuzzy)
+            for which in ("cruise", "following")
+        )
         self.R = self.policy.rows()
         self.R[:, K.R_VSET] = set_speed
-        self.G = _settings_vector(dt, self.profile, fuzzy)
+        self.G = _settings_vector(settings, dt, self.profile, fuzzy)
         self.Kc = np.stack([self.cc.row, self.fc.row])
         self.A = np.zeros((b, K.A_N))
         self.plans = (
@@ -112,20 +118,19 @@ class ACC:
         return out
 
 
-def _settings_vector(dt: float, profile, fuzzy: bool) -> np.ndarray:
-    s = acc_settings()
+def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
     g = np.zeros(K.G_N)
     g[K.G_DT] = dt
-    g[K.G_FADE] = np.exp(-dt / s["transfer_time_constant"])
-    g[K.G_LEAD_ALPHA] = dt / (s["lead_accel_time_constant"] + dt)
-    g[K.G_RELAX_V], g[K.G_RELAX_E] = s["floor_relaxation"]
-    stand = s["standstill"]
+    g[K.G_FADE] = np.exp(-dt / s.transfer_time_constant)
+    g[K.G_LEAD_ALPHA] = dt / (s.lead_accel_time_constant + dt)
+    g[K.G_RELAX_V], g[K.G_RELAX_E] = s.floor_relaxation
+    stand = s.standstill.model_dump()
     g[K.G_STOP_V], g[K.G_GO_V], g[K.G_HOLD_A] = (
         stand["stop_speed"],
         stand["go_speed"],
         stand["hold_accel"],
     )
-    g[K.G_FLOOR] = 1.0 if s["kinematic_floor"] else 0.0
+    g[K.G_FLOOR] = 1.0 if s.kinematic_floor else 0.0
     g[K.G_FUZZY] = 1.0 if fuzzy else 0.0
     profile.settings(g)
     return g

@@ -9,47 +9,10 @@ with the paper's Figure 13 table. Settings in ``data/control/acc.yaml``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import cache
-
 import numpy as np
 
-from ..fuzzy.io import builtin_engine
 from . import _kernels as K
-from .settings import acc_settings
-
-
-@cache
-def _shipped_engine(name: str):
-    """Built-in engines, parsed once: the controllers only read them (their compiled
-    plans), and a run builds a controller per batch."""
-    return builtin_engine(name)
-
-
-@dataclass(frozen=True)
-class FuzzyPIDSettings:
-    engine: str
-    input_scale: tuple[float, float]
-    base_gains: tuple[float, float, float]
-    output_scale: tuple[float, float, float]
-    integral_band: float = float("inf")
-    gain_min: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    gain_max: tuple[float, float, float] = (float("inf"),) * 3
-    command_limits: tuple[float, float] = (float("-inf"), float("inf"))
-
-    @classmethod
-    def shipped(cls, which: str) -> FuzzyPIDSettings:
-        spec = acc_settings()[which]
-        return cls(
-            spec["engine"],
-            tuple(spec["input_scale"]),
-            tuple(spec["base_gains"]),
-            tuple(spec["output_scale"]),
-            float(spec.get("integral_band", "inf")),
-            tuple(spec.get("gain_min", (0.0,) * 3)),
-            tuple(spec.get("gain_max", (float("inf"),) * 3)),
-            tuple(spec.get("command_limits", (float("-inf"), float("inf")))),
-        )
+from .settings import Controller
 
 
 class FuzzyPID:
@@ -58,7 +21,8 @@ class FuzzyPID:
 
     def __init__(
         self,
-        settings: FuzzyPIDSettings,
+        settings: Controller,
+        engine,
         dt: float,
         u_min: float,
         u_max: float,
@@ -66,12 +30,9 @@ class FuzzyPID:
         fixed: bool = False,
     ):
         self.settings = settings
-        self.engine = _shipped_engine(settings.engine)
-        if self.engine.plan is None:
-            raise ValueError(f"engine '{settings.engine}' has no compiled plan")
+        self.engine = engine
         self.fixed = fixed
         s = settings
-        lo, hi = self.engine.inputs[0].range
         row = np.zeros(K.KC_N)
         row[K.KC_S1], row[K.KC_S2] = s.input_scale
         row[K.KC_K0 : K.KC_K0 + 3] = s.base_gains
@@ -83,18 +44,22 @@ class FuzzyPID:
         row[K.KC_UMAX] = min(u_max, s.command_limits[1])
         row[K.KC_BAND] = s.integral_band
         row[K.KC_ALPHA] = dt / (tau_d + dt)
-        row[K.KC_LO], row[K.KC_HI] = lo, hi
+        for k, variable in enumerate(engine.inputs):
+            row[K.KC_RANGE + 2 * k : K.KC_RANGE + 2 * k + 2] = variable.range
         self.row = row
 
     def gains(self, x1, x2):
         """(Kp, Ki, Kd) arrays for fuzzy inputs ``x1``, ``x2`` (physical units)."""
-        x1, x2 = np.broadcast_arrays(
-            np.atleast_1d(np.asarray(x1, float)), np.atleast_1d(np.asarray(x2, float))
+        x1, x2 = (
+            np.ascontiguousarray(v)
+            for v in np.broadcast_arrays(
+                np.atleast_1d(np.asarray(x1, float)), np.atleast_1d(np.asarray(x2, float))
+            )
         )
-        lo, hi = self.row[K.KC_LO], self.row[K.KC_HI]
-        s1, s2 = self.settings.input_scale
-        x = np.column_stack([np.clip(x1 * s1, lo, hi), np.clip(x2 * s2, lo, hi)])
+        kc = self.row[None, :]
+        x = np.empty((x1.size, 2))
+        K.universe_batch(kc, 0, x1, x2, x)
         dk = np.zeros((x.shape[0], 3)) if self.fixed else self.engine(x)
         out = np.empty_like(dk)
-        K.gains_batch(self.row[None, :], 0, np.ascontiguousarray(dk), not self.fixed, out)
+        K.gains_batch(kc, 0, np.ascontiguousarray(dk), not self.fixed, out)
         return out[:, 0], out[:, 1], out[:, 2]

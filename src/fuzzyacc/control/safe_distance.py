@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _kernels as K
-from .settings import acc_settings
+from .settings import POLICIES, shipped_settings
 
-SAFE_DISTANCE_POLICIES = ("constant-time-gap", "variable-headway", "paper")
+SAFE_DISTANCE_POLICIES = POLICIES
 _FIELDS = (
     "standstill_gap",
     "time_gap",
@@ -31,16 +31,15 @@ _FIELDS = (
     "min_time_gap",
     "max_time_gap",
 )
-_CONSTANT = {"closing_gain": 0.0, "braking_gain": 0.0, "min_time_gap": 0.0, "max_time_gap": np.inf}
 
 
-def policy_params(policy: str) -> dict:
-    """The shipped parameters of a policy (all six, constant-gap defaults filled in)."""
+def policy_params(policy: str, settings=None) -> dict:
+    """The parameters of a policy (all six) in ``settings`` (the shipped ones by default)."""
     if policy not in SAFE_DISTANCE_POLICIES:
         raise ValueError(
             f"unknown safe-distance policy '{policy}' (known: {SAFE_DISTANCE_POLICIES})"
         )
-    return {**_CONSTANT, **acc_settings()["safe_distance"][policy]}
+    return (settings or shipped_settings()).safe_distance[policy].model_dump()
 
 
 @dataclass(frozen=True)
@@ -55,9 +54,10 @@ class SafeDistance:
     max_time_gap: np.ndarray
 
     @classmethod
-    def of(cls, policies) -> SafeDistance:
+    def of(cls, policies, settings=None) -> SafeDistance:
         """From a policy name per row (or one name for a batch of one)."""
-        rows = [policy_params(p) for p in ([policies] if isinstance(policies, str) else policies)]
+        names = [policies] if isinstance(policies, str) else policies
+        rows = [policy_params(p, settings) for p in names]
         return cls(*(np.array([r[f] for r in rows], dtype=float) for f in _FIELDS))
 
     def rows(self) -> np.ndarray:

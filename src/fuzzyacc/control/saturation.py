@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _kernels as K
-from .settings import acc_settings
+from .settings import shipped_settings
 
 
 @dataclass(frozen=True)
@@ -57,10 +57,11 @@ class SaturationProfile:
         return out if np.ndim(a_des) else out[0]
 
 
-def load_profiles() -> dict[str, SaturationProfile]:
-    """The profiles shipped in ``data/control/acc.yaml``."""
-    doc = acc_settings()["saturation"]
+def load_profiles(settings=None) -> dict[str, SaturationProfile]:
+    """The profiles of ``settings`` (:class:`.settings.ACCSettings`; the shipped ones by
+    default)."""
+    settings = settings or shipped_settings()
     return {
-        name: SaturationProfile(name=name, **{k: float(v) for k, v in spec.items()})
-        for name, spec in doc.items()
+        name: SaturationProfile(name=name, **spec.model_dump())
+        for name, spec in settings.saturation.items()
     }

@@ -1,14 +1,158 @@
-"""The upper controller's settings file (``data/control/acc.yaml``), read once."""
+"""The upper controller's settings: ``data/control/acc.yaml``, validated, and a user's
+file over it.
+
+A user's file holds only what it changes (any subset of the shipped file's keys, nested
+as there); it is merged over the shipped settings and the result validated, so a typo
+is an error that names the file and the field, never a silently ignored key. A
+controller's ``engine`` is a built-in engine's name or an engine file (``.yaml``,
+``.fll``, ``.fis``), relative to the settings file.
+"""
 
 from __future__ import annotations
 
+import math
 from functools import cache
 from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal
 
-import yaml
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from ..errors import FormatError
+from ..files import read_text
+from ..validate import load_yaml, validate
+
+Positive = Annotated[float, Field(gt=0)]
+NonNegative = Annotated[float, Field(ge=0)]
+Triple = tuple[float, float, float]
+
+PROFILES = ("paper", "iso15622")
+POLICIES = ("constant-time-gap", "variable-headway", "paper")
+_SHIPPED = "fuzzyacc:data/control/acc.yaml"
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Saturation(_Strict):
+    """Acceleration limits (m/s²) and a jerk limit (m/s³) linear in speed (m/s)."""
+
+    a_min: Annotated[float, Field(lt=0)]
+    a_max: Positive
+    jerk_low_speed: Positive = math.inf  # at and below speed_low
+    jerk_high_speed: Positive = math.inf  # at and above speed_high
+    speed_low: NonNegative = 5.0
+    speed_high: Positive = 20.0
+
+    @model_validator(mode="after")
+    def _speeds(self):
+        if self.speed_high <= self.speed_low:
+            raise ValueError("speed_high must be above speed_low")
+        return self
+
+
+class Policy(_Strict):
+    """``d0 + h v``, ``h = time_gap - closing_gain Vr - braking_gain a`` in [min, max]."""
+
+    standstill_gap: Positive
+    time_gap: NonNegative
+    closing_gain: NonNegative = 0.0
+    braking_gain: NonNegative = 0.0
+    min_time_gap: NonNegative = 0.0
+    max_time_gap: Positive = math.inf
+
+
+class Controller(_Strict):
+    """A fuzzy PID: engine, input scales, ``K = K0 + scale dK`` within limits."""
+
+    engine: str
+    input_scale: tuple[Positive, Positive]
+    base_gains: Triple
+    output_scale: Triple
+    integral_band: Positive = math.inf
+    gain_min: Triple = (0.0, 0.0, 0.0)
+    gain_max: Triple = (math.inf, math.inf, math.inf)
+    command_limits: tuple[float, float] = (-math.inf, math.inf)
+
+
+class Standstill(_Strict):
+    stop_speed: Positive
+    go_speed: Positive
+    hold_accel: Annotated[float, Field(lt=0)]
+
+
+class ACCSettings(_Strict):
+    saturation: dict[Literal[PROFILES], Saturation]
+    safe_distance: dict[Literal[POLICIES], Policy]
+    cruise: Controller
+    following: Controller
+    transfer_time_constant: Positive
+    standstill: Standstill
+    kinematic_floor: bool
+    lead_accel_time_constant: Positive
+    floor_relaxation: tuple[NonNegative, NonNegative]
+    source: str = _SHIPPED  # where it was read: engine files are relative to it
+
+    def engine(self, which: str):
+        """The fuzzy engine of ``cruise`` or ``following``."""
+        from ..fuzzy.io import builtin_engine, load_engine
+
+        spec = getattr(self, which).engine
+        if Path(spec).suffix.lower() in (".yaml", ".yml", ".fll", ".fis"):
+            base = Path(self.source).parent if self.source != _SHIPPED else Path(".")
+            engine = load_engine(base / spec)
+        else:
+            engine = _builtin(spec) if self.source == _SHIPPED else builtin_engine(spec)
+        if engine.plan is None or len(engine.inputs) != 2 or len(engine.outputs) != 3:
+            raise FormatError(
+                self.source,
+                None,
+                f"{which}.engine: '{spec}' is not a fuzzy-PID "
+                "engine (two inputs, three outputs dKp, dKi, dKd, flat rules)",
+            )
+        return engine
 
 
 @cache
-def acc_settings() -> dict:
+def _builtin(name: str):
+    """Built-in engines, parsed once: controllers only read them (their compiled plans)."""
+    from ..fuzzy.io import builtin_engine
+
+    return builtin_engine(name)
+
+
+def _shipped_data() -> dict:
     text = (resources.files("fuzzyacc") / "data" / "control" / "acc.yaml").read_text("utf-8")
-    return yaml.safe_load(text)
+    return load_yaml(text, _SHIPPED)
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            out[key] = _merge(base[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+@cache
+def shipped_settings() -> ACCSettings:
+    return validate(ACCSettings, _shipped_data(), _SHIPPED, "settings")
+
+
+def load_settings(path=None) -> ACCSettings:
+    """The shipped settings, with a user's settings file merged over them."""
+    if path is None:
+        return shipped_settings()
+    path = Path(path)
+    user = load_yaml(read_text(path), path)
+    if user is None:
+        user = {}
+    if not isinstance(user, dict):
+        validate(ACCSettings, user, path, "settings")  # raises: names the file
+    if "source" in user:
+        raise FormatError(path, None, "source: Extra inputs are not permitted")
+    merged = _merge(_shipped_data(), user) | {"source": str(path)}
+    return validate(ACCSettings, merged, path, "settings")

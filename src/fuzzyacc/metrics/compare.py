@@ -40,7 +40,7 @@ def _better(a, b) -> bool:
     return _never(b) or a < b
 
 
-def fuzzy_vs_pid(scenarios, profile: str = "paper"):
+def fuzzy_vs_pid(scenarios, profile: str = "paper", settings=None):
     """(table, verdict): one row per scenario and controller, and per scenario whether
     the fuzzy PID wins."""
     import pandas as pd
@@ -48,7 +48,7 @@ def fuzzy_vs_pid(scenarios, profile: str = "paper"):
     scenarios = list(scenarios)
     rows = []
     for controller, fuzzy in CONTROLLERS.items():
-        runs = simulate(scenarios, profile=profile, fuzzy=fuzzy)
+        runs = simulate(scenarios, profile=profile, fuzzy=fuzzy, settings=settings)
         for s in scenarios:
             rows.append(
                 {

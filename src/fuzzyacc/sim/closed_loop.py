@@ -55,6 +55,7 @@ def run_arrays(
     fuzzy: bool = True,
     car: Vehicle | None = None,
     every: int = 1,
+    settings=None,
 ):
     """Run the batch; returns ``(t, rec)`` with ``rec`` of shape (B, N, len(CHANNELS)),
     recorded every ``every`` control steps."""
@@ -70,7 +71,12 @@ def run_arrays(
     n = round(max(s.duration for s in scenarios) / control_dt)
     state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
     acc = ACC(
-        [s.set_speed for s in scenarios], control_dt, profile, [s.policy for s in scenarios], fuzzy
+        [s.set_speed for s in scenarios],
+        control_dt,
+        profile,
+        [s.policy for s in scenarios],
+        fuzzy,
+        settings,
     )
     lead = lead_of(scenarios, acc.policy(state.speed))
     rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
@@ -116,14 +122,16 @@ def simulate(
     profile: str = "paper",
     fuzzy: bool = True,
     car: Vehicle | None = None,
+    settings=None,
 ):
     """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
     its own safe-distance policy, under one saturation ``profile``; returns a DataFrame
-    (columns in the module doc). ``fuzzy=False`` runs the fixed-gain PID baseline."""
+    (columns in the module doc). ``fuzzy=False`` runs the fixed-gain PID baseline;
+    ``settings`` are the controller's (:func:`fuzzyacc.control.settings.load_settings`)."""
     import pandas as pd
 
     scenarios = list(scenarios)
-    t, rec = run_arrays(scenarios, control_dt, profile, fuzzy, car)
+    t, rec = run_arrays(scenarios, control_dt, profile, fuzzy, car, settings=settings)
     frames = []
     for j, s in enumerate(scenarios):
         keep = t < s.duration - 1e-9

@@ -1,0 +1,71 @@
+"""Controller settings: the shipped file validated, a user's file merged over it."""
+
+import pytest
+
+from fuzzyacc.control.acc import ACC
+from fuzzyacc.control.settings import load_settings, shipped_settings
+from fuzzyacc.errors import FormatError
+from fuzzyacc.fuzzy.io import builtin_engine, save_engine
+from fuzzyacc.scenario.paper import PAPER
+from fuzzyacc.sim.closed_loop import simulate
+
+
+def test_shipped_settings_are_valid_and_complete():
+    s = shipped_settings()
+    assert set(s.saturation) == {"paper", "iso15622"}
+    assert set(s.safe_distance) == {"constant-time-gap", "variable-headway", "paper"}
+    assert s.cruise.engine == "cc-liu" and s.following.engine == "fc-paper"
+
+
+def test_a_user_file_changes_only_what_it_names(tmp_path):
+    f = tmp_path / "mine.yaml"
+    f.write_text(
+        "following:\n  base_gains: [0.2, 0.0, 0.8]\nsafe_distance:\n"
+        "  constant-time-gap: {standstill_gap: 4.0, time_gap: 2.0}\n"
+    )
+    s = load_settings(f)
+    assert s.following.base_gains == (0.2, 0.0, 0.8)
+    assert s.following.input_scale == shipped_settings().following.input_scale
+    assert s.cruise == shipped_settings().cruise
+    acc = ACC([20.0], 0.02, settings=s)
+    assert acc.d_safe.shape == (1,) and acc.policy(10.0)[0] == pytest.approx(24.0)
+
+
+def test_user_settings_change_the_run(tmp_path):
+    f = tmp_path / "stiff.yaml"
+    f.write_text("following: {base_gains: [0.3, 0.0, 0.9], output_scale: [0, 0, 0]}\n")
+    cut = PAPER["paper-fc-cutin"]
+    ours, theirs = simulate([cut]), simulate([cut], settings=load_settings(f))
+    assert theirs.speed.min() < ours.speed.min() - 0.5  # brakes harder on the cut-in
+
+
+def test_a_user_engine_file_relative_to_the_settings(tmp_path):
+    engine = builtin_engine("fc-paper")
+    save_engine(engine, tmp_path / "my-fc.fll")
+    (tmp_path / "s.yaml").write_text("following: {engine: my-fc.fll}\n")
+    s = load_settings(tmp_path / "s.yaml")
+    assert s.engine("following").name == engine.name
+    (tmp_path / "bad.yaml").write_text("cruise: {engine: tipper.fll}\n")
+    with pytest.raises(FormatError, match="no such file"):
+        load_settings(tmp_path / "bad.yaml").engine("cruise")
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("folowing: {base_gains: [1, 2, 3]}\n", r"s.yaml: folowing: Extra inputs"),
+        ("cruise: {base_gain: [1, 2, 3]}\n", r"s.yaml: cruise.base_gain: Extra inputs"),
+        ("saturation: {paper: {a_min: 1.0}}\n", r"s.yaml: saturation.paper.a_min: .*less than 0"),
+        (
+            "safe_distance: {psychic: {standstill_gap: 1, time_gap: 1}}\n",
+            r"s.yaml: safe_distance.psychic",
+        ),
+        ("following: {input_scale: [0.1]}\n", r"s.yaml: following.input_scale"),
+        ("- 1\n", r"s.yaml: file: must be a mapping"),
+    ],
+)
+def test_bad_settings_name_the_file_and_field(tmp_path, text, message):
+    f = tmp_path / "s.yaml"
+    f.write_text(text)
+    with pytest.raises(FormatError, match=message):
+        load_settings(f)
