@@ -16,7 +16,7 @@ KNOWN_MISSES = {
     ("paper-cc-decel", "max_accel"),  # the rise after arriving: +0.08 against +0.15
     ("paper-fc-follow", "max_accel"),  # the paper's 1.786 m/s^2, behind a lead at 0.56
     ("paper-fc-cutin", "max_accel"),  # +0.20 against +0.31
-    ("paper-fc-cutin", "min_accel"),  # -0.75 against -0.5
+    ("paper-fc-cutin", "min_accel"),  # -0.83 against -0.5
 }
 
 

@@ -41,4 +41,7 @@ def test_no_jump_at_any_switch(profile):
         assert steps.max() <= JUMP + 1e-12, (name, steps.max())
         counted += at.size
         assert np.nanmin(run.gap) > 0, name
+        # behind a faster lead the set speed holds: never passed by more than 1 km/h
+        v_set = next(sc.set_speed for sc in SWITCHES if sc.name == name)
+        assert run.speed.max() <= max(v_set, run.speed.iloc[0]) + 1 / 3.6, name
     assert counted >= len(SWITCHES)

@@ -47,8 +47,9 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
     A_RNG,
     A_VR,
     A_GAINED,
+    A_V_PREV,
     A_N,
-) = range(22)
+) = range(23)
 A_CC, A_FC = A_CC_INT, A_FC_INT  # first column of each PID's state
 
 # per-row parameters: set speed (m/s) and the safe-distance policy
@@ -240,7 +241,9 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
         # the lead's acceleration as a radar tracker estimates it: the range rate's rate
         # (filtered) plus the host's own; the floor relaxes as the gap opens or exceeds
         # the safe distance, so it never switches on with a jump
-        raw = (0.0 if gained else (vr - A[b, A_VR_PREV]) / G[G_DT]) + a
+        # (the lead's speed, range rate plus own speed, differenced: consistent where the
+        # host's own acceleration signal carries a gear shift's spike)
+        raw = 0.0 if gained else (vr + v - A[b, A_VR_PREV] - A[b, A_V_PREV]) / G[G_DT]
         lead_acc = 0.0 if gained else A[b, A_LEAD_ACC] + G[G_LEAD_ALPHA] * (raw - A[b, A_LEAD_ACC])
         A[b, A_LEAD_ACC] = lead_acc
         if target:
@@ -263,6 +266,7 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
     a_fc += A[b, A_FC_OFF]
     a_cc += A[b, A_CC_OFF]
     A[b, A_VR_PREV] = vr
+    A[b, A_V_PREV] = v
     # min(a_CC, a_FC) with a target; the controller not in charge holds its integral
     fc_in_charge = target and a_fc <= a_cc
     if fc_in_charge:

@@ -26,7 +26,6 @@ class FuzzyPID:
         dt: float,
         u_min: float,
         u_max: float,
-        tau_d: float = 0.1,
         fixed: bool = False,
     ):
         self.settings = settings
@@ -43,7 +42,7 @@ class FuzzyPID:
         row[K.KC_UMIN] = max(u_min, s.command_limits[0])
         row[K.KC_UMAX] = min(u_max, s.command_limits[1])
         row[K.KC_BAND] = s.integral_band
-        row[K.KC_ALPHA] = dt / (tau_d + dt)
+        row[K.KC_ALPHA] = dt / (s.derivative_filter + dt)
         for k, variable in enumerate(engine.inputs):
             row[K.KC_RANGE + 2 * k : K.KC_RANGE + 2 * k + 2] = variable.range
         self.row = row

@@ -71,6 +71,7 @@ class Controller(_Strict):
     base_gains: Triple
     output_scale: Triple
     integral_band: Positive = math.inf
+    derivative_filter: NonNegative = 0.1  # s: time constant of the measurement filter
     gain_min: Triple = (0.0, 0.0, 0.0)
     gain_max: Triple = (math.inf, math.inf, math.inf)
     command_limits: tuple[float, float] = (-math.inf, math.inf)

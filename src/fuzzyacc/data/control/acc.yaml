@@ -36,12 +36,15 @@ cruise:                  # CC: speed error e = v_set - v (m/s), its rate ec (m/s
   output_scale: [0.12, 0.07, 0.03]  # +-0.36, +-0.21, +-0.09 at the universe's ends
   integral_band: 1.0             # m/s: the integral acts near the set speed only
   command_limits: [-0.85, 1.6]   # m/s^2: cruise comfort limits (docs/control.md)
+  derivative_filter: 0.1         # s: time constant of the measurement filter
 following:               # FC: spacing deviation E2 = d - d_safe (m), Vr = v_lead - v (m/s)
   engine: fc-paper
   input_scale: [0.0208, 0.208]   # 144 m and 14.4 m/s reach the universe's ends
   base_gains: [0.0884, 0.0009, 0.468]  # Kp (1/s^2), Ki (1/s^3), Kd (1/s): damping ~0.6
   output_scale: [0.0071, 0.0001, 0.112]  # at the ends: Kp +-24 %, Ki +-33 %, Kd +-72 %
   integral_band: 5.0             # m: the integral acts near the safe distance only
+  derivative_filter: 0.3         # s: E2 moves with d_safe(v), so with every gear shift's
+                                 # speed wobble; 0.3 s keeps most of it out of the command
 # bumpless transfer: the controller taking over starts from the applied command and the
 # difference fades with this time constant (s) [est]
 transfer_time_constant: 1.5
