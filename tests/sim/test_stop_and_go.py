@@ -37,3 +37,16 @@ def test_follows_the_lead_off(run):
     end = run.iloc[-1]
     assert end.speed == pytest.approx(end.lead_speed, abs=1.0)  # and follows at its speed
     assert end.gap == pytest.approx(end.d_safe, rel=0.15)
+
+
+@pytest.mark.parametrize("profile", ["paper", "iso15622"])
+def test_stops_for_a_stopped_car_first_seen_at_the_radars_range(profile):
+    """From 100 km/h a car standing 149 m ahead needs 2.64 m/s² on average: within both
+    profiles, so the car stops behind it, 2-5 m short (the kinematic floor at work; the
+    gap is far beyond the safe distance when it is first seen)."""
+    from fuzzyacc.scenario.scenario import Scenario
+
+    ahead = Scenario("stopped-ahead", 40.0, 100 / 3.6, 100 / 3.6, [0.0], [0.0], 149.0, 0.0)
+    run = simulate([ahead], profile=profile)
+    assert run.speed.iloc[-1] == 0.0 and run.holding.iloc[-1]
+    assert 2.0 <= run.gap.min() <= 5.0

@@ -73,8 +73,10 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     G_VLO,
     G_VHI,
     G_FUZZY,
+    G_FLOOR_JERK,
+    G_FLOOR_VREF,
     G_N,
-) = range(17)
+) = range(19)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
@@ -237,19 +239,25 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
     released = holding and go
     holding = (holding and not go) or stop
     A[b, A_HOLD] = 1.0 if holding else 0.0
+    floor = math.inf
     if G[G_FLOOR] > 0.5:
-        # the lead's acceleration as a radar tracker estimates it: the range rate's rate
-        # (filtered) plus the host's own; the floor relaxes as the gap opens or exceeds
-        # the safe distance, so it never switches on with a jump
-        # (the lead's speed, range rate plus own speed, differenced: consistent where the
-        # host's own acceleration signal carries a gear shift's spike)
+        # the lead's acceleration as a radar tracker estimates it: its speed (range rate
+        # plus own speed), differenced and filtered; the floor relaxes as the gap opens or
+        # exceeds the safe distance, so it acts on a real threat only
         raw = 0.0 if gained else (vr + v - A[b, A_VR_PREV] - A[b, A_V_PREV]) / G[G_DT]
         lead_acc = 0.0 if gained else A[b, A_LEAD_ACC] + G[G_LEAD_ALPHA] * (raw - A[b, A_LEAD_ACC])
         A[b, A_LEAD_ACC] = lead_acc
         if target:
-            floor = kinematic_floor(rng, vr, lead_acc, R[b, R_D0])
-            floor += G[G_RELAX_V] * max(vr, 0.0) + G[G_RELAX_E] * max(e2, 0.0)
-            a_fc = min(a_fc, floor)  # before the transfer: it too starts bumplessly
+            # two needs, each relaxed as the gap opens (opening speed, gap beyond the safe
+            # distance): the lead's braking, and the closing speed's own kinematic need,
+            # whose relaxation by a long gap fades as the closing speed grows (a long gap
+            # closed fast is no excuse)
+            opening = G[G_RELAX_V] * max(vr, 0.0)
+            surplus = G[G_RELAX_E] * max(e2, 0.0)
+            lead_need = min(lead_acc, 0.0) + opening + surplus
+            fade = math.exp(-max(-vr, 0.0) / G[G_FLOOR_VREF])
+            closing_need = kinematic_floor(rng, vr, 0.0, R[b, R_D0]) + opening + surplus * fade
+            floor = min(lead_need, closing_need)
     # bumpless transfer: the controller taking over starts from the applied command,
     # and the difference fades with the transfer time constant
     a_prev = A[b, A_PREV]
@@ -265,6 +273,9 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
         A[b, A_CC_OFF] *= G[G_FADE]
     a_fc += A[b, A_FC_OFF]
     a_cc += A[b, A_CC_OFF]
+    # the floor binds after the transfer (an emergency is not faded in) and comes on at
+    # most at the floor's jerk, so it never makes the command jump either
+    a_fc = min(a_fc, max(floor, a_prev - G[G_FLOOR_JERK] * G[G_DT]))
     A[b, A_VR_PREV] = vr
     A[b, A_V_PREV] = v
     # min(a_CC, a_FC) with a target; the controller not in charge holds its integral

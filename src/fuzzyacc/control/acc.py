@@ -131,6 +131,8 @@ def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
         stand["hold_accel"],
     )
     g[K.G_FLOOR] = 1.0 if s.kinematic_floor else 0.0
+    g[K.G_FLOOR_JERK] = s.floor_jerk
+    g[K.G_FLOOR_VREF] = s.floor_closing_speed
     g[K.G_FUZZY] = 1.0 if fuzzy else 0.0
     profile.settings(g)
     return g

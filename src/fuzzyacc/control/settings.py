@@ -93,6 +93,8 @@ class ACCSettings(_Strict):
     kinematic_floor: bool
     lead_accel_time_constant: Positive
     floor_relaxation: tuple[NonNegative, NonNegative]
+    floor_jerk: Positive
+    floor_closing_speed: Positive
     source: str = _SHIPPED  # where it was read: engine files are relative to it
 
     def engine(self, which: str):

@@ -17,8 +17,8 @@ Definitions (SI inside; speeds reported in km/h where the key says so):
   there never is one; final: at the last step with one).
 - ``min_time_gap_s``: least gap / host speed while a vehicle is in lane and the host
   moves faster than ``MOVING`` (1 m/s).
-- ``min_ttc_s``: least time to collision, gap / closing speed, while closing in (null
-  if never closing).
+- ``min_ttc_s``: least time to collision, gap / closing speed, while closing in with a
+  gap left (null if never).
 - ``collision``: the gap reached zero.
 """
 
@@ -71,7 +71,7 @@ def run_metrics(frame, set_speed: float) -> dict:
     jerk = np.gradient(a, t) if t.size > 1 else np.zeros_like(a)
     present = np.isfinite(gap)
     moving = present & (v > MOVING)
-    closing = present & (v - lead_v > 1e-6)
+    closing = present & (v - lead_v > 1e-6) & (gap > 0)
     with np.errstate(divide="ignore", invalid="ignore"):
         time_gap = np.where(moving, gap / v, np.inf)
         ttc = np.where(closing, gap / (v - lead_v), np.inf)

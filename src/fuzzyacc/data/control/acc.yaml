@@ -60,6 +60,14 @@ standstill:
 # kinematic floor production ACCs keep under their comfort controller [est]
 kinematic_floor: true
 lead_accel_time_constant: 0.5  # s: filter of the lead's estimated acceleration [est]
-# the floor rises by these per m/s of opening speed and per m of gap beyond the safe
-# distance, so it acts only on a real threat and never switches on with a jump [est]
+# the floor is the lower of two needs, the lead's braking and the closing speed's own;
+# each rises by these per m/s of opening speed and per m of gap beyond the safe
+# distance, so it acts only on a real threat and never switches on with a jump; for the
+# closing need the gap surplus counts only while barely closing (its share falls as
+# exp(-closing speed / floor_closing_speed)): a long gap closed fast still brakes [est]
 floor_relaxation: [1.0, 0.2]   # 1/s, 1/s^2
+floor_closing_speed: 2.0       # m/s
+# the floor binds at once (it is not faded in like a change of controller) but pulls the
+# command down at most this fast: ISO 15622's comfort jerk at speed, so no step in the
+# command exceeds it [est]
+floor_jerk: 2.5                # m/s^3
