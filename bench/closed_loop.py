@@ -5,9 +5,10 @@
 - ``batch10000_vehicle_s_per_s``: simulated vehicle-seconds per wall second for 10,000
   randomised 70 s follow scenarios (metrics-sized record: one sample a second). Goal
   > 5*10^4 on this 2-core machine.
-- Beside them, measured in the same run: the same batch with the fixed-gain PID (no
-  fuzzy engines) and the plant with its lower controller alone, which show where the
-  time goes.
+- Beside them, measured in the same run: the same batch with gain tables (241 x 241,
+  ``gain_table`` in the settings) instead of exact evaluation, with the fixed-gain PID
+  (no fuzzy engines), and the plant with its lower controller alone, which show where
+  the time goes.
 
 Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
 """
@@ -20,6 +21,7 @@ import numba
 import numpy as np
 
 from _timing import timed
+from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.scenario.paper import PAPER
 from fuzzyacc.scenario.scenario import Scenario
 from fuzzyacc.sim.closed_loop import run_arrays, simulate
@@ -29,6 +31,7 @@ DURATION = 70.0
 GOAL_SINGLE_S = 0.050
 GOAL_BATCH = 5e4
 BATCH = 10_000
+TABLE_POINTS = 241
 
 
 def random_follow(n: int, seed: int = 0) -> list[Scenario]:
@@ -58,6 +61,9 @@ def main() -> None:
     run_arrays(scenarios[:200], every=every, fuzzy=False)
     batch = timed(lambda: run_arrays(scenarios, every=every), 1)
     batch_pid = timed(lambda: run_arrays(scenarios, every=every, fuzzy=False), 1)
+    tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
+    run_arrays(scenarios[:200], every=every, settings=tables)
+    batch_table = timed(lambda: run_arrays(scenarios, every=every, settings=tables), 1)
     car = Vehicle()
     plant = timed(
         lambda: car.follow(
@@ -69,6 +75,7 @@ def main() -> None:
     result = {
         "paper_fc_follow_s": single,
         "batch10000_vehicle_s_per_s": rate,
+        "batch10000_gain_table_vehicle_s_per_s": BATCH * DURATION / batch_table,
         "batch10000_pid_vehicle_s_per_s": BATCH * DURATION / batch_pid,
         "batch10000_plant_only_vehicle_s_per_s": BATCH * DURATION / plant,
         "threads": numba.get_num_threads(),
@@ -81,6 +88,10 @@ def main() -> None:
     print(
         f"batch of {BATCH}, fuzzy PID:  {rate:10.4g} vehicle-s/s  (goal 5e4: ratio "
         f"{rate / GOAL_BATCH:.2f})"
+    )
+    print(
+        f"same batch, gain tables {TABLE_POINTS}^2: "
+        f"{result['batch10000_gain_table_vehicle_s_per_s']:10.4g} vehicle-s/s"
     )
     print(f"same batch, fixed PID:    {result['batch10000_pid_vehicle_s_per_s']:10.4g} vehicle-s/s")
     print(

@@ -69,3 +69,12 @@ def test_bad_settings_name_the_file_and_field(tmp_path, text, message):
     f.write_text(text)
     with pytest.raises(FormatError, match=message):
         load_settings(f)
+
+
+def test_gain_table_needs_two_points_or_none(tmp_path):
+    f = tmp_path / "s.yaml"
+    f.write_text("gain_table: 1\n")
+    with pytest.raises(FormatError, match="gain_table must be 0"):
+        load_settings(f)
+    f.write_text("gain_table: 241\n")
+    assert load_settings(f).gain_table == 241

@@ -75,8 +75,9 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     G_FUZZY,
     G_FLOOR_JERK,
     G_FLOOR_VREF,
+    G_TABLE,
     G_N,
-) = range(19)
+) = range(20)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
@@ -293,6 +294,26 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
     return command
 
 
+@_fn
+def table_lookup(table, Kc, c, x, out, j):
+    """Bilinear interpolation of controller ``c``'s gain table (points per axis over its
+    input universes, three outputs) at row ``j`` of ``x``, into row ``j`` of ``out``."""
+    n1 = table.shape[0]
+    n2 = table.shape[1]
+    lo1, hi1 = Kc[c, KC_RANGE], Kc[c, KC_RANGE + 1]
+    lo2, hi2 = Kc[c, KC_RANGE + 2], Kc[c, KC_RANGE + 3]
+    u = min(max((x[j, 0] - lo1) / (hi1 - lo1) * (n1 - 1), 0.0), n1 - 1.0)
+    w = min(max((x[j, 1] - lo2) / (hi2 - lo2) * (n2 - 1), 0.0), n2 - 1.0)
+    i = min(int(u), n1 - 2)
+    k = min(int(w), n2 - 2)
+    fu = u - i
+    fw = w - k
+    for o in range(table.shape[2]):
+        out[j, o] = (1.0 - fu) * ((1.0 - fw) * table[i, k, o] + fw * table[i, k + 1, o]) + fu * (
+            (1.0 - fw) * table[i + 1, k, o] + fw * table[i + 1, k + 1, o]
+        )
+
+
 @_inline
 def step_rows(
     A,
@@ -303,6 +324,8 @@ def step_rows(
     cc_cmax,
     fc_plan,
     fc_cmax,
+    cc_table,
+    fc_table,
     lo,
     hi,
     rng,
@@ -319,7 +342,11 @@ def step_rows(
     for b in range(lo, hi):
         j = b - lo
         prepare(A, R, Kc, b, rng[j], rate[j], v[j], a[j], xcc, xfc, j)
-    if G[G_FUZZY] > 0.5:
+    if G[G_FUZZY] > 0.5 and G[G_TABLE] > 0.5:
+        for j in range(hi - lo):
+            table_lookup(cc_table, Kc, CC, xcc, dkcc, j)
+            table_lookup(fc_table, Kc, FC, xfc, dkfc, j)
+    elif G[G_FUZZY] > 0.5:
         fast_eval_serial(xcc, *cc_plan, cc_cmax, 1, dkcc)
         fast_eval_serial(xfc, *fc_plan, fc_cmax, 1, dkfc)
     for b in range(lo, hi):

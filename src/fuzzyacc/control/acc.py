@@ -76,11 +76,14 @@ class ACC:
         self.G = _settings_vector(settings, dt, self.profile, fuzzy)
         self.Kc = np.stack([self.cc.row, self.fc.row])
         self.A = np.zeros((b, K.A_N))
+        n = settings.gain_table
+        tables = (self.cc.table(n), self.fc.table(n)) if n and fuzzy else (_NO_TABLE, _NO_TABLE)
         self.plans = (
             self.cc.engine.plan._argv,
             self.cc.engine.plan.cmax,
             self.fc.engine.plan._argv,
             self.fc.engine.plan.cmax,
+            *tables,
         )
         self._scratch = K.scratch(b)
 
@@ -118,6 +121,9 @@ class ACC:
         return out
 
 
+_NO_TABLE = np.zeros((2, 2, 3))
+
+
 def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
     g = np.zeros(K.G_N)
     g[K.G_DT] = dt
@@ -134,5 +140,6 @@ def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
     g[K.G_FLOOR_JERK] = s.floor_jerk
     g[K.G_FLOOR_VREF] = s.floor_closing_speed
     g[K.G_FUZZY] = 1.0 if fuzzy else 0.0
+    g[K.G_TABLE] = 1.0 if s.gain_table else 0.0
     profile.settings(g)
     return g

@@ -14,6 +14,8 @@ import numpy as np
 from . import _kernels as K
 from .settings import Controller
 
+_TABLES: dict = {}  # (engine, points) -> (engine, table); the engine is kept alive with it
+
 
 class FuzzyPID:
     """A gain-scheduled PID's settings and engine; ``fixed=True`` keeps the base gains
@@ -46,6 +48,18 @@ class FuzzyPID:
         for k, variable in enumerate(engine.inputs):
             row[K.KC_RANGE + 2 * k : K.KC_RANGE + 2 * k + 2] = variable.range
         self.row = row
+
+    def table(self, points: int) -> np.ndarray:
+        """The engine's outputs on a ``points`` x ``points`` grid over its two input
+        universes, shape (points, points, 3): the gain table the closed loop may
+        interpolate instead of evaluating the engine (``gain_table`` in the settings)."""
+        key = (id(self.engine), points)
+        if key not in _TABLES:
+            axes = [np.linspace(*v.range, points) for v in self.engine.inputs]
+            g1, g2 = np.meshgrid(*axes, indexing="ij")
+            z = self.engine(np.column_stack([g1.ravel(), g2.ravel()]))
+            _TABLES[key] = (self.engine, np.ascontiguousarray(z.reshape(points, points, -1)))
+        return _TABLES[key][1]
 
     def gains(self, x1, x2):
         """(Kp, Ki, Kd) arrays for fuzzy inputs ``x1``, ``x2`` (physical units)."""

@@ -95,7 +95,14 @@ class ACCSettings(_Strict):
     floor_relaxation: tuple[NonNegative, NonNegative]
     floor_jerk: Positive
     floor_closing_speed: Positive
+    gain_table: Annotated[int, Field(ge=0)] = 0  # points per axis; 0: exact evaluation
     source: str = _SHIPPED  # where it was read: engine files are relative to it
+
+    @model_validator(mode="after")
+    def _table(self):
+        if self.gain_table == 1:
+            raise ValueError("gain_table must be 0 (exact) or at least 2 points per axis")
+        return self
 
     def engine(self, which: str):
         """The fuzzy engine of ``cruise`` or ``following``."""

@@ -71,3 +71,9 @@ floor_closing_speed: 2.0       # m/s
 # command down at most this fast: ISO 15622's comfort jerk at speed, so no step in the
 # command exceeds it [est]
 floor_jerk: 2.5                # m/s^3
+# fuzzy evaluation in the closed loop: 0 evaluates the engines exactly (exact centroids)
+# at every step; N >= 2 interpolates their outputs bilinearly on an N x N table over the
+# input universes instead, about 3 times faster for large batches. At 241 points the
+# paper's tests stay within 0.003 km/h and 0.003 m/s^2 of exact evaluation
+# (tests/sim/test_gain_table.py); results are always reported from exact evaluation.
+gain_table: 0
