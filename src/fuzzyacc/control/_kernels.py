@@ -99,7 +99,7 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
 CC, FC = 0, 1
 
 
-@_fn
+@_inline
 def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band):
     """One step of the PID whose state starts at column ``c`` of row ``b``: derivative
     on the filtered measurement, integral separation, conditional-integration
@@ -119,7 +119,7 @@ def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band):
     return min(max(p_and_d + A[b, c], umin), umax)
 
 
-@_fn
+@_inline
 def safe_distance_row(R, b, v, vr, a):
     """``d0 + h v`` with ``h = h0 - c_vr Vr - c_a a`` clipped to [h_min, h_max] (m)."""
     h = R[b, R_H] - R[b, R_CVR] * vr - R[b, R_CA] * a
@@ -127,7 +127,7 @@ def safe_distance_row(R, b, v, vr, a):
     return R[b, R_D0] + h * v
 
 
-@_fn
+@_inline
 def jerk_step(v, dt, jlo, jhi, vlo, vhi):
     """Largest change of the command in one step (m/s²) under the jerk limit."""
     if math.isinf(jlo) and math.isinf(jhi):
@@ -139,7 +139,7 @@ def jerk_step(v, dt, jlo, jhi, vlo, vhi):
     return (jlo + (jhi - jlo) * (v - vlo) / (vhi - vlo)) * dt
 
 
-@_fn
+@_inline
 def saturate(a, prev, v, G):
     """The profile's bounds, then its jerk limit relative to ``prev``."""
     a = min(max(a, G[G_AMIN]), G[G_AMAX])
@@ -147,7 +147,7 @@ def saturate(a, prev, v, G):
     return min(max(a, prev - step), prev + step)
 
 
-@_fn
+@_inline
 def kinematic_floor(rng, vr, a_lead, d0):
     """``min(a_lead, 0) - Vr² / (2 (d - d0))`` closing in, ``min(a_lead, 0)`` otherwise;
     -inf inside the standstill gap while closing (m/s²)."""
@@ -160,7 +160,7 @@ def kinematic_floor(rng, vr, a_lead, d0):
     return base - vr * vr / (2.0 * room)
 
 
-@_fn
+@_inline
 def scheduled_gain(Kc, c, k, dk, fuzzy):
     """Gain ``k`` (0: Kp, 1: Ki, 2: Kd) of controller ``c``: ``K0 + scale dK`` clipped
     to its limits; the base gain when not ``fuzzy``."""
@@ -168,14 +168,14 @@ def scheduled_gain(Kc, c, k, dk, fuzzy):
     return min(max(g, Kc[c, KC_KMIN + k]), Kc[c, KC_KMAX + k])
 
 
-@_fn
+@_inline
 def _to_universe(Kc, c, k, x):
     """Input ``k`` (0 or 1) of controller ``c`` scaled onto its universe, clipped."""
     lo = Kc[c, KC_RANGE + 2 * k]
     return min(max(x * Kc[c, KC_S1 + k], lo), Kc[c, KC_RANGE + 2 * k + 1])
 
 
-@_fn
+@_inline
 def prepare(A, R, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     """First half of a step for row ``b``: errors, safe distance, and the fuzzy inputs
     (row ``j`` of ``xcc``, ``xfc``) on the engines' universes."""
@@ -199,7 +199,7 @@ def prepare(A, R, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     xfc[j, 1] = _to_universe(Kc, FC, 1, vr)
 
 
-@_fn
+@_inline
 def _controller(A, Kc, G, b, c, col, error, meas, dk, j):
     fuzzy = G[G_FUZZY] > 0.5
     kp = scheduled_gain(Kc, c, 0, dk[j, 0], fuzzy)
@@ -222,7 +222,7 @@ def _controller(A, Kc, G, b, c, col, error, meas, dk, j):
     )
 
 
-@_fn
+@_inline
 def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
     """Second half of a step for row ``b``: the desired acceleration (m/s²)."""
     e1, e2, rng, vr = A[b, A_E1], A[b, A_E2], A[b, A_RNG], A[b, A_VR]
@@ -294,7 +294,7 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
     return command
 
 
-@_fn
+@_inline
 def table_lookup(table, Kc, c, x, out, j):
     """Bilinear interpolation of controller ``c``'s gain table (points per axis over its
     input universes, three outputs) at row ``j`` of ``x``, into row ``j`` of ``out``."""

@@ -8,9 +8,10 @@ import numba as nb
 NO_TARGET = -1.0
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
+_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 
-@_fn
+@_inline
 def lead_state(times, speeds, travelled, b, t, k):
     """Distance travelled since t = 0 (m) and speed (m/s) of row ``b``'s lead at ``t``,
     exact for its piecewise-linear profile (held after the last knot), and the index of
@@ -29,7 +30,7 @@ def lead_state(times, speeds, travelled, b, t, k):
     return travelled[b, k] + v0 * dt + 0.5 * slope * dt * dt, v0 + slope * dt, k
 
 
-@_fn
+@_inline
 def radar_row(gap, relative_speed, present, max_range):
     """Range (m) and range rate (m/s) of a target in lane within range; (-1, 0) for none.
     A target the host has run into is at range 0."""

@@ -47,6 +47,9 @@ from ._plant import (
 )
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
+# the step is inlined into its callers at numba level: a call would count a reference to
+# each of the plant's tables (a tuple of arrays) on every step
+_step = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # controller state columns
 C_INTEG, C_BRAKING, C_N = range(3)
@@ -54,7 +57,7 @@ C_INTEG, C_BRAKING, C_N = range(3)
 L_BAND, L_KI, L_ILIM, L_KP, L_N = range(5)
 
 
-@_fn
+@_step
 def lower_step(
     b,
     a_des,

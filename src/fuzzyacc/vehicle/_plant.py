@@ -275,7 +275,7 @@ def driveline_mass(gear, locked, pv, g_ratio, g_inertia):
     return pv[P_MASS] + 4.0 * pv[P_JW] / (pv[P_R] * pv[P_R]) + rotating * k * k
 
 
-@_fn
+@_jit
 def plant_step(
     b,
     S,
