@@ -7,8 +7,7 @@
   > 5*10^4 on this 2-core machine.
 - Beside them, measured in the same run: the same batch with gain tables (241 x 241,
   ``gain_table`` in the settings) instead of exact evaluation, with the fixed-gain PID
-  (no fuzzy engines), and the plant with its lower controller alone, which show where
-  the time goes.
+  (no fuzzy engines), which show where the time goes.
 
 Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
 """
@@ -25,7 +24,6 @@ from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.scenario.paper import PAPER
 from fuzzyacc.scenario.scenario import Scenario
 from fuzzyacc.sim.closed_loop import run_arrays, simulate
-from fuzzyacc.vehicle import Vehicle
 
 DURATION = 70.0
 GOAL_SINGLE_S = 0.050
@@ -64,20 +62,12 @@ def main() -> None:
     tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
     run_arrays(scenarios[:200], every=every, settings=tables)
     batch_table = timed(lambda: run_arrays(scenarios, every=every, settings=tables), 1)
-    car = Vehicle()
-    plant = timed(
-        lambda: car.follow(
-            car.initial_state(BATCH, 20.0), 0.0, DURATION, every=round(DURATION / 0.004)
-        ),
-        1,
-    )
     rate = BATCH * DURATION / batch
     result = {
         "paper_fc_follow_s": single,
         "batch10000_vehicle_s_per_s": rate,
         "batch10000_gain_table_vehicle_s_per_s": BATCH * DURATION / batch_table,
         "batch10000_pid_vehicle_s_per_s": BATCH * DURATION / batch_pid,
-        "batch10000_plant_only_vehicle_s_per_s": BATCH * DURATION / plant,
         "threads": numba.get_num_threads(),
     }
     print(f"{numba.get_num_threads()} threads; control 50 Hz, plant 250 Hz, exact centroids")
@@ -94,10 +84,6 @@ def main() -> None:
         f"{result['batch10000_gain_table_vehicle_s_per_s']:10.4g} vehicle-s/s"
     )
     print(f"same batch, fixed PID:    {result['batch10000_pid_vehicle_s_per_s']:10.4g} vehicle-s/s")
-    print(
-        f"plant + lower controller: {result['batch10000_plant_only_vehicle_s_per_s']:10.4g} "
-        "vehicle-s/s (no upper controller)"
-    )
     print(json.dumps(result))
 
 
