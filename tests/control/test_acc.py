@@ -1,6 +1,7 @@
 """The upper controller: mode switch and bumpless transfer."""
 
 import numpy as np
+import pytest
 
 from fuzzyacc.control.acc import ACC
 
@@ -29,3 +30,12 @@ def test_fixed_gain_baseline_has_constant_gains():
     kp1 = acc.fc.gains(np.array([10.0]), np.array([2.0]))[0]
     kp2 = acc.fc.gains(np.array([-10.0]), np.array([-2.0]))[0]
     assert kp1 == kp2
+
+
+def test_closing_need_is_the_constant_deceleration_that_stops_at_the_standstill_gap():
+    from fuzzyacc.control._kernels import closing_need
+
+    # closing at 10 m/s with 50 m of room: v² / (2 s) = 1 m/s²
+    assert closing_need(53.0, -10.0, 3.0) == pytest.approx(-1.0)
+    assert closing_need(53.0, 2.0, 3.0) == 0.0  # opening: no need
+    assert closing_need(2.0, -1.0, 3.0) == -np.inf  # inside the standstill gap, closing

@@ -148,16 +148,16 @@ def saturate(a, prev, v, G):
 
 
 @_inline
-def kinematic_floor(rng, vr, a_lead, d0):
-    """``min(a_lead, 0) - Vr² / (2 (d - d0))`` closing in, ``min(a_lead, 0)`` otherwise;
-    -inf inside the standstill gap while closing (m/s²)."""
-    base = min(a_lead, 0.0)
+def closing_need(rng, vr, d0):
+    """``-Vr² / (2 (d - d0))`` while closing in (m/s²): the constant acceleration that
+    brings the closing speed to zero as the gap reaches the standstill gap ``d0``; 0 when
+    not closing, -inf inside the standstill gap while closing."""
     if vr >= 0.0:
-        return base
+        return 0.0
     room = rng - d0
     if room <= 0.0:
         return -math.inf
-    return base - vr * vr / (2.0 * room)
+    return -vr * vr / (2.0 * room)
 
 
 @_inline
@@ -257,8 +257,8 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
             surplus = G[G_RELAX_E] * max(e2, 0.0)
             lead_need = min(lead_acc, 0.0) + opening + surplus
             fade = math.exp(-max(-vr, 0.0) / G[G_FLOOR_VREF])
-            closing_need = kinematic_floor(rng, vr, 0.0, R[b, R_D0]) + opening + surplus * fade
-            floor = min(lead_need, closing_need)
+            closing = closing_need(rng, vr, R[b, R_D0]) + opening + surplus * fade
+            floor = min(lead_need, closing)
     # bumpless transfer: the controller taking over starts from the applied command,
     # and the difference fades with the transfer time constant
     a_prev = A[b, A_PREV]

@@ -23,19 +23,6 @@ from .saturation import load_profiles
 from .settings import shipped_settings
 
 
-def kinematic_floor(radar_range, range_rate, lead_accel, standstill_gap) -> np.ndarray:
-    """The acceleration (m/s²) that brings the closing speed to zero as the gap reaches
-    the standstill gap while the lead keeps its acceleration (when braking):
-    ``min(a_lead, 0) - Vr² / (2 (d - d0))`` closing in, ``min(a_lead, 0)`` otherwise."""
-    rng, vr, al, d0 = np.broadcast_arrays(
-        *(
-            np.atleast_1d(np.asarray(x, float))
-            for x in (radar_range, range_rate, lead_accel, standstill_gap)
-        )
-    )
-    return np.array([K.kinematic_floor(*args) for args in zip(rng, vr, al, d0)])
-
-
 class ACC:
     """Fuzzy-PID ACC for a batch of cars (``fuzzy=False``: the fixed-gain PID baseline).
 
