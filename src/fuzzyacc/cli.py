@@ -179,8 +179,7 @@ def cmd_run(args) -> None:
 
     from .control.saturation import load_profiles
     from .control.settings import load_settings
-    from .metrics.reference import reference_table
-    from .metrics.run import run_metrics
+    from .metrics.reference import figures, reference_table
     from .report.run import run_figure
     from .scenario.library import resolve
     from .sim.closed_loop import simulate
@@ -194,9 +193,10 @@ def cmd_run(args) -> None:
         fuzzy=args.controller == "fuzzy-pid",
         settings=settings,
     )
-    rows = []
+    rows, computed = [], {}
     for scenario, _ in cases:
-        got = run_metrics(runs[runs["scenario"] == scenario.name], scenario.set_speed)
+        got = figures(runs[runs["scenario"] == scenario.name], scenario.set_speed)
+        computed[scenario.name] = got
         rows.append(
             {
                 "scenario": scenario.name,
@@ -220,7 +220,7 @@ def cmd_run(args) -> None:
     ]
     print(f"controller {args.controller}, saturation profile {args.profile}")
     print(metrics[shown].to_string(index=False, formatters={c: _fmt for c in shown}))
-    table = reference_table(runs, cases)
+    table = reference_table(runs, cases, computed)
     if len(table):
         print(
             f"\npublished figures beside ours ({table.within.sum()} of {len(table)} within "

@@ -47,11 +47,12 @@ def within(key: str, published: float, value) -> bool:
     return abs(value - published) <= RELATIVE_TOLERANCE * abs(published)
 
 
-def reference_table(runs, cases):
+def reference_table(runs, cases, computed=None):
     """One row per published figure: scenario, figure, unit, published, ours, within.
 
     ``runs``: the DataFrame of :func:`fuzzyacc.sim.simulate`; ``cases``: the
-    ``(Scenario, Reference or None)`` pairs that were run.
+    ``(Scenario, Reference or None)`` pairs that were run; ``computed``: their
+    :func:`figures` by scenario name, where already at hand.
     """
     import pandas as pd
 
@@ -59,7 +60,9 @@ def reference_table(runs, cases):
     for scenario, ref in cases:
         if ref is None:
             continue
-        got = figures(runs[runs["scenario"] == scenario.name], scenario.set_speed)
+        got = (computed or {}).get(scenario.name) or figures(
+            runs[runs["scenario"] == scenario.name], scenario.set_speed
+        )
         for key, published in ref.figures.items():
             rows.append(
                 {
