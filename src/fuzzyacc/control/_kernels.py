@@ -315,29 +315,8 @@ def table_lookup(table, Kc, c, x, out, j):
 
 
 @_inline
-def step_rows(
-    A,
-    R,
-    G,
-    Kc,
-    cc_plan,
-    cc_cmax,
-    fc_plan,
-    fc_cmax,
-    cc_table,
-    fc_table,
-    lo,
-    hi,
-    rng,
-    rate,
-    v,
-    a,
-    xcc,
-    xfc,
-    dkcc,
-    dkfc,
-    out,
-):
+def step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_table, lo, hi,
+              rng, rate, v, a, xcc, xfc, dkcc, dkfc, out):  # fmt: skip
     """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``."""
     for b in range(lo, hi):
         j = b - lo

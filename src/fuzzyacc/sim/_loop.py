@@ -40,41 +40,9 @@ CHANNELS = (
 N_CH = len(CHANNELS)
 
 
-def _closed_loop(
-    S,
-    I,
-    Q,
-    O,
-    Cl,
-    A,
-    R,
-    G,
-    Kc,
-    cc_plan,
-    cc_cmax,
-    fc_plan,
-    fc_cmax,
-    cc_table,
-    fc_table,
-    lead_t,
-    lead_v,
-    lead_d,
-    gap0,
-    t_in,
-    t_out,
-    max_range,
-    n_steps,
-    control_dt,
-    sub,
-    dt,
-    pv,
-    lv,
-    maps,
-    coast,
-    every,
-    nchunks,
-    rec,
-):
+def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table,
+                 fc_table, lead_t, lead_v, lead_d, gap0, t_in, t_out, max_range, n_steps,
+                 control_dt, sub, dt, pv, lv, maps, coast, every, nchunks, rec):  # fmt: skip
     nrows = S.shape[0]
     chunk = (nrows + nchunks - 1) // nchunks
     for ch in nb.prange(nchunks):
@@ -109,29 +77,8 @@ def _closed_loop(
                 v[j] = S[b, P.S_V]
                 a[j] = S[b, P.S_A]
                 rng[j], rate[j] = radar_row(gap[j], vl - v[j], present, max_range)
-            C.step_rows(
-                A,
-                R,
-                G,
-                Kc,
-                cc_plan,
-                cc_cmax,
-                fc_plan,
-                fc_cmax,
-                cc_table,
-                fc_table,
-                lo,
-                hi,
-                rng,
-                rate,
-                v,
-                a,
-                xcc,
-                xfc,
-                dkcc,
-                dkfc,
-                a_des,
-            )
+            C.step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_table, lo,
+                        hi, rng, rate, v, a, xcc, xfc, dkcc, dkfc, a_des)  # fmt: skip
             record = i % every == 0
             for b in range(lo, hi):
                 j = b - lo

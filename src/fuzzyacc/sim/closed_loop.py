@@ -83,36 +83,11 @@ def run_arrays(
     parallel = b >= PARALLEL_FROM
     kernel = closed_loop_parallel if parallel else closed_loop_serial
     nchunks = min(b, 8 * numba.get_num_threads()) if parallel else 1
-    kernel(
-        state.S,
-        state.I,
-        state.Q,
-        state.O,
-        state.C,
-        acc.A,
-        acc.R,
-        acc.G,
-        acc.Kc,
-        *acc.plans,
-        lead.times,
-        lead.speeds,
-        lead._travelled,
-        lead.gap0,
-        lead.t_in,
-        lead.t_out,
-        MAX_RANGE,
-        n,
-        control_dt,
-        sub,
-        dt,
-        car._pv(dt),
-        car.lv,
-        car.maps,
-        car.coast,
-        every,
-        nchunks,
-        rec,
-    )
+    s = state
+    kernel(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
+           lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, MAX_RANGE, n,
+           control_dt, sub, dt, car._pv(dt), car.lv, car.maps, car.coast, every, nchunks,
+           rec)  # fmt: skip
     return np.arange(rec.shape[1]) * every * control_dt, rec
 
 
