@@ -56,9 +56,9 @@ class SafeDistance:
     @classmethod
     def of(cls, policies, settings=None) -> SafeDistance:
         """From a policy name per row (or one name for a batch of one)."""
-        names = [policies] if isinstance(policies, str) else policies
-        rows = [policy_params(p, settings) for p in names]
-        return cls(*(np.array([r[f] for r in rows], dtype=float) for f in _FIELDS))
+        names = [policies] if isinstance(policies, str) else list(policies)
+        known = {p: policy_params(p, settings) for p in dict.fromkeys(names)}  # once a name
+        return cls(*(np.array([known[p][f] for p in names], dtype=float) for f in _FIELDS))
 
     def rows(self) -> np.ndarray:
         """The per-row parameter array of :mod:`._kernels` (``R_D0 .. R_HMAX`` filled)."""
