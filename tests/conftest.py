@@ -64,3 +64,70 @@ def fuzzylite_tool() -> str:
 @pytest.fixture
 def python_exe() -> str:
     return sys.executable
+
+
+EXCERPT_S = 120.0  # s of platoon 7 the trace tests cut out
+VEHICLE_ORDER = "Audi(A8),Tesla(Model3),BMW(X5),Audi(A6),Mercedes(A class)"
+
+
+def write_pair_excerpts(folder: Path, seconds: float = EXCERPT_S) -> list[Path]:
+    """The first ``seconds`` of the bundled platoon-7 pair files, as plain pair CSVs."""
+    import pandas as pd
+
+    from fuzzyacc.scenario.recorded import _platoons
+
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for src in _platoons()["platoon7"]:
+        frame = pd.read_csv(src)
+        target = folder / src.name.removesuffix(".gz")
+        frame[frame["t"] - frame["t"].iloc[0] <= seconds].to_csv(target, index=False)
+        out.append(target)
+    return out
+
+
+def write_raw_openacc(path: Path, seconds: float = EXCERPT_S) -> Path:
+    """Platoon 7's first ``seconds`` in JRC's raw layout (five metadata lines, then
+    Time, per car Speed/Lat/Lon/E/N/U, per follower IVS), rebuilt from the pair files."""
+    import numpy as np
+
+    from fuzzyacc.scenario.recorded import resolve_platoon
+
+    tr = resolve_platoon("platoon7")
+    keep = tr.t <= seconds
+    n = tr.speeds.shape[0]
+    names = ["Time"]
+    cols = [tr.t[keep] + 1.0]
+    for k in range(n):
+        x = np.cumsum(np.r_[0.0, 0.05 * (tr.speeds[k][1:] + tr.speeds[k][:-1])])[keep]
+        names += [
+            f"Speed{k + 1}",
+            f"Lat{k + 1}",
+            f"Lon{k + 1}",
+            f"E{k + 1}",
+            f"N{k + 1}",
+            f"U{k + 1}",
+        ]
+        cols += [tr.speeds[k][keep], np.full(x.size, 57.78), np.full(x.size, 12.77), x,
+                 np.zeros(x.size), np.zeros(x.size)]  # fmt: skip
+    for k in range(n - 1):
+        names.append(f"IVS{k + 1}")
+        cols.append(tr.gaps[k][keep])
+    meta = [f"Vehicle order,{VEHICLE_ORDER}", "Driver,Human,ACC,ACC,ACC,ACC",
+            "ACC,off,on,on,on,on", "Distance setting,-,min,min,min,min",
+            "Date,04/07/2019"]  # fmt: skip
+    rows = [",".join(f"{v:.4f}" for v in r) for r in np.column_stack(cols)]
+    path.write_text("\n".join([*meta, ",".join(names), *rows]) + "\n", encoding="utf-8")
+    return path
+
+
+@pytest.fixture
+def pair_excerpts(tmp_path) -> list[Path]:
+    """Platoon 7's first EXCERPT_S seconds as four pair files in ``tmp_path/platoon7``."""
+    return write_pair_excerpts(tmp_path / "platoon7")
+
+
+@pytest.fixture
+def raw_openacc(tmp_path) -> Path:
+    """Platoon 7's first EXCERPT_S seconds as a raw OpenACC file."""
+    return write_raw_openacc(tmp_path / "ASta_040719_platoon7.csv")

@@ -11,9 +11,11 @@ from pathlib import Path
 
 import numpy as np
 
+from .control.settings import POLICIES as SAFE_DISTANCE_POLICIES
 from .errors import FuzzyaccError
 from .fuzzy.io import builtin_engine, load_engine, save_engine
 from .fuzzy.surface import control_surface
+from .units import kmh_to_ms, ms_to_kmh
 
 
 class UserError(Exception):
@@ -252,6 +254,186 @@ def cmd_run(args) -> None:
         print(f"wrote figures and tables to {out}/")
 
 
+def _trace_options(args) -> dict:
+    keys = ("time", "speed", "position", "speed_unit", "time_unit")
+    return {k: getattr(args, k) for k in keys if getattr(args, k) is not None}
+
+
+def _run_options(args) -> dict:
+    from .control.settings import load_settings
+
+    return {
+        "profile": args.profile,
+        "fuzzy": args.controller == "fuzzy-pid",
+        "settings": load_settings(args.settings),
+    }
+
+
+def _set_speed(args):
+    if args.set_speed is None:
+        return None
+    if not args.set_speed > 0:
+        raise UserError(f"--set-speed: must be > 0 km/h, got {args.set_speed:g}")
+    return float(kmh_to_ms(args.set_speed))
+
+
+def cmd_replay(args) -> None:
+    from .metrics.replay import replay
+    from .scenario.recorded import resolve_traces
+
+    traces = resolve_traces(args.trace, **_trace_options(args))
+    results = replay(traces, _set_speed(args), args.policy, **_run_options(args))
+    rows = []
+    for r in results:
+        ours, rec = r.ours, r.recorded
+        print(
+            f"{r.trace.name}: ours min gap {_fmt(ours['min_gap_m'])} m, min time gap "
+            f"{_fmt(ours['min_time_gap_s'])} s, collision {_fmt(ours['collision'])}"
+            + (
+                f"; recorded min gap {_fmt(rec['min_gap_m'])} m, min time gap "
+                f"{_fmt(rec['min_time_gap_s'])} s"
+                if rec
+                else "; no recorded follower"
+            )
+        )
+        rows.append(
+            {
+                "trace": r.trace.name,
+                "controller": args.controller,
+                "profile": args.profile,
+                "policy": args.policy,
+                "set_speed_kmh": float(ms_to_kmh(r.scenario.set_speed)),
+                "duration_s": r.trace.duration,
+                "ours": ours,
+                "recorded": rec,
+            }
+        )
+    if args.json:
+        _write_atomic(Path(args.json), _json_lines(rows))
+        print(f"wrote {args.json}")
+    if args.report:
+        from .report.replay import replay_report
+
+        heading = f"controller {args.controller}, saturation profile {args.profile}"
+        _write_atomic(Path(args.report), replay_report(results, heading))
+        print(f"wrote {args.report}")
+
+
+FREQUENCIES_HZ = (0.01, 0.02, 0.04, 0.07, 0.1, 0.2, 0.4)
+
+
+def cmd_platoon(args) -> None:
+    from .metrics.replay import platoon
+    from .report.replay import verdict
+    from .scenario.recorded import resolve_platoon
+
+    if not 1 <= args.cars <= 50:
+        raise UserError(f"--cars: must be 1 to 50, got {args.cars}")
+    trace = resolve_platoon(args.trace, **_trace_options(args))
+    options = _run_options(args)
+    result = platoon(trace, args.cars, _set_speed(args), args.policy, **options)
+    print(verdict(result))
+    for who in ("ours", "recorded"):
+        if result[who] is not None:
+            print(
+                f"{who}: L2 ratios {_ratios(result[who]['l2_ratio'])}, peak ratios "
+                f"{_ratios(result[who]['peak_ratio'])}"
+            )
+    response = None
+    if not args.no_frequency:
+        from .metrics.string import frequency_response
+
+        options.pop("fuzzy")
+        response = frequency_response(FREQUENCIES_HZ, args.cars, policy=args.policy, **options)
+    if args.json:
+        _write_atomic(Path(args.json), _json_lines([_platoon_json(args, trace, result, response)]))
+        print(f"wrote {args.json}")
+    if args.report:
+        from .report.replay import platoon_report
+
+        heading = (
+            f"{args.cars} of our cars ({args.controller}, profile {args.profile}, policy "
+            f"{args.policy}) behind the recorded head of {trace.name}"
+        )
+        _write_atomic(Path(args.report), platoon_report(result, trace, heading, response))
+        print(f"wrote {args.report}")
+
+
+def _ratios(values) -> str:
+    return ", ".join(f"{v:.2f}" for v in values) or "-"
+
+
+def _platoon_json(args, trace, result, response) -> dict:
+    from .metrics.string import damps
+
+    rec = result["recorded"]
+    out = {
+        "trace": trace.name,
+        "cars": args.cars,
+        "controller": args.controller,
+        "profile": args.profile,
+        "policy": args.policy,
+        "ours_l2_ratio": result["ours"]["l2_ratio"],
+        "ours_peak_ratio": result["ours"]["peak_ratio"],
+        "recorded_l2_ratio": rec["l2_ratio"] if rec else None,
+        "recorded_peak_ratio": rec["peak_ratio"] if rec else None,
+        "ours_damps": damps(result["ours"]),
+        "recorded_damps": damps(rec) if rec else None,
+        "collision": any(r["collision"] for r in result["ours_runs"]),
+        "ours": result["ours"],
+        "recorded": rec,
+        "ours_runs": result["ours_runs"],
+        "recorded_cars": list(trace.cars[1 : len(result["recorded_runs"]) + 1]),
+        "recorded_runs": result["recorded_runs"],
+    }
+    if response is not None:
+        out["frequency_response"] = response.to_dict(orient="records")
+    return out
+
+
+def _controller_arguments(p) -> None:
+    p.add_argument(
+        "--profile",
+        default="paper",
+        choices=("paper", "iso15622"),
+        help="saturation profile (default: paper, +-3 m/s^2)",
+    )
+    p.add_argument(
+        "--controller",
+        default="fuzzy-pid",
+        choices=("fuzzy-pid", "pid"),
+        help="fuzzy-pid (default) or the fixed-gain pid baseline",
+    )
+    p.add_argument("--settings", help="controller settings file merged over the shipped ones")
+
+
+def _recorded_arguments(p) -> None:
+    p.add_argument("--json", help="write the results as JSON Lines")
+    p.add_argument("--report", help="write an HTML report (self-contained)")
+    _controller_arguments(p)
+    p.add_argument(
+        "--policy",
+        default="constant-time-gap",
+        choices=SAFE_DISTANCE_POLICIES,
+        help="safe-distance policy (default: constant-time-gap)",
+    )
+    p.add_argument(
+        "--set-speed",
+        type=float,
+        metavar="KMH",
+        help="set speed in km/h (default: the leader's fastest + 10, rounded up)",
+    )
+    p.add_argument("--time", help="csv traces: the time column (guessed by default)")
+    p.add_argument("--speed", help="csv traces: the lead's speed column")
+    p.add_argument("--position", help="csv traces: the lead's position column (m)")
+    p.add_argument(
+        "--speed-unit",
+        choices=("m/s", "km/h", "mph"),
+        help="csv traces: speed unit (default: from the column name, else m/s)",
+    )
+    p.add_argument("--time-unit", choices=("s", "ms"), help="csv traces: time unit (default s)")
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fuzzyacc", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -273,21 +455,23 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("scenario", help="built-in scenario, group (paper) or scenario file")
     r.add_argument("--json", help="write the metrics as JSON Lines, one object per scenario")
     r.add_argument("--out", help="folder for figures and tables")
-    r.add_argument(
-        "--profile",
-        default="paper",
-        choices=("paper", "iso15622"),
-        help="saturation profile (default: paper, +-3 m/s^2)",
-    )
-    r.add_argument(
-        "--controller",
-        default="fuzzy-pid",
-        choices=("fuzzy-pid", "pid"),
-        help="fuzzy-pid (default) or the fixed-gain pid baseline",
-    )
+    _controller_arguments(r)
     r.add_argument("--trace", action="store_true", help="also write the time series (--out)")
-    r.add_argument("--settings", help="controller settings file merged over the shipped ones")
     r.set_defaults(func=cmd_run)
+    rp = sub.add_parser("replay", help="our ACC behind a recorded leader, beside the recorded car")
+    rp.add_argument("trace", help="trace file (pair, raw OpenACC, csv), folder, or bundled "
+                    "name (openacc, platoon7, platoon7_f2_Tesla_Model3, ...)")  # fmt: skip
+    _recorded_arguments(rp)
+    rp.set_defaults(func=cmd_replay)
+    pl = sub.add_parser(
+        "platoon", help="a platoon of ours behind a recorded head; string stability"
+    )
+    pl.add_argument("trace", help="a platoon's folder of pair files, raw OpenACC file, pair "
+                    "or csv trace, or bundled name (platoon7)")  # fmt: skip
+    pl.add_argument("--cars", type=int, default=4, help="cars in our platoon (default 4)")
+    pl.add_argument("--no-frequency", action="store_true", help="skip the frequency test")
+    _recorded_arguments(pl)
+    pl.set_defaults(func=cmd_platoon)
     f = sub.add_parser("fuzzy", help="work with fuzzy engines (.yaml, .fll, .fis, built-in)")
     fs = f.add_subparsers(dest="fuzzy_command", required=True)
     for name, func, helptext in (

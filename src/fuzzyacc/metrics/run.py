@@ -11,6 +11,7 @@ Definitions (SI inside; speeds reported in km/h where the key says so):
   ``ACCEL_WINDOW`` (0.5 s): the speed's change over the window divided by it. This is
   how an accelerometer log is read; it leaves out the few-hundredths-of-a-second torque
   spikes of a gear shift, which no occupant feels as acceleration.
+- ``rms_accel`` (m/s²): the RMS of that averaged acceleration over the run.
 - ``max_jerk``, ``rms_jerk`` (m/s³): the largest magnitude and the RMS of the rate of the
   averaged acceleration.
 - ``min_gap_m``, ``final_gap_m``: bumper-to-bumper gap to the vehicle in lane (null if
@@ -84,6 +85,7 @@ def run_metrics(frame, set_speed: float) -> dict:
         "time_to_target_s": first_within(t, v, set_speed),
         "max_accel": float(a.max()),
         "min_accel": float(a.min()),
+        "rms_accel": float(np.sqrt(np.mean(a**2))),
         "max_jerk": float(np.abs(jerk).max()),
         "rms_jerk": float(np.sqrt(np.mean(jerk**2))),
         "min_gap_m": _none_if_nan(gap[present].min()) if present.any() else None,

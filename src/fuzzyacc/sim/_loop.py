@@ -1,8 +1,10 @@
 """The compiled closed loop: lead, radar, upper controller, lower controller and plant
 for whole runs of a batch, in one call.
 
-Rows are independent, so the batch is cut into chunks that threads run from start to
-end (one fork for the whole run, not one per step). Within a chunk every control step
+The batch is cut into chunks (``bounds``) that threads run from start to end (one fork
+for the whole run, not one per step). A row's vehicle ahead is its scenario's lead, or,
+in a platoon, another row of the same chunk (``ahead``): every radar is read from the
+state at the start of the control step, before any car moves. Within a chunk every control step
 evaluates the two fuzzy engines once for all its rows, then steps the lower controller
 and the plant over the control step's substeps, row by row. The controller and plant
 code is that of :mod:`fuzzyacc.control._kernels` and :mod:`fuzzyacc.vehicle`.
@@ -41,14 +43,13 @@ N_CH = len(CHANNELS)
 
 
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table,
-                 fc_table, lead_t, lead_v, lead_d, gap0, t_in, t_out, max_range, n_steps,
-                 control_dt, sub, dt, pv, lv, maps, coast, every, nchunks, rec):  # fmt: skip
-    nrows = S.shape[0]
-    chunk = (nrows + nchunks - 1) // nchunks
-    for ch in nb.prange(nchunks):
-        lo = ch * chunk
-        hi = min(nrows, lo + chunk)
-        m = max(hi - lo, 0)
+                 fc_table, lead_t, lead_v, lead_d, gap0, t_in, t_out, ahead, max_range,
+                 n_steps, control_dt, sub, dt, pv, lv, maps, coast, every, bounds,
+                 rec):  # fmt: skip
+    for ch in nb.prange(bounds.shape[0] - 1):
+        lo = bounds[ch]
+        hi = bounds[ch + 1]
+        m = hi - lo
         xcc = np.zeros((m, 2))
         xfc = np.zeros((m, 2))
         dkcc = np.zeros((m, 3))
@@ -67,8 +68,12 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax
             t = i * control_dt
             for b in range(lo, hi):
                 j = b - lo
-                present = t_in[b] <= t < t_out[b]
-                dist, vl, knot[j] = lead_state(lead_t, lead_v, lead_d, b, t, knot[j])
+                if ahead[b] < 0:
+                    present = t_in[b] <= t < t_out[b]
+                    dist, vl, knot[j] = lead_state(lead_t, lead_v, lead_d, b, t, knot[j])
+                else:  # a platoon: the car ahead is row ahead[b], as it was at step start
+                    present = True
+                    dist, vl = S[ahead[b], P.S_X], S[ahead[b], P.S_V]
                 if present and not appeared[j]:  # placed gap0 ahead as it enters the lane
                     offset[j] = S[b, P.S_X] + gap0[b] - dist
                     appeared[j] = True

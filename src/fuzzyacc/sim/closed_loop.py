@@ -48,6 +48,28 @@ def lead_of(scenarios, d_start) -> Lead:
     )
 
 
+def _ahead(b: int, ahead) -> np.ndarray:
+    if ahead is None:
+        return np.full(b, -1, dtype=np.int64)
+    ahead = np.asarray(ahead, dtype=np.int64)
+    rows = np.arange(b)
+    if ahead.shape != (b,) or not np.all((ahead == -1) | (ahead == rows - 1)):
+        raise ValueError("ahead: one entry per scenario, each -1 or the row before")
+    return ahead
+
+
+def chunk_bounds(ahead: np.ndarray, nchunks: int) -> np.ndarray:
+    """Row bounds of about ``nchunks`` even chunks that never split a platoon (a chunk
+    starts only at a row whose vehicle ahead is a scenario's lead)."""
+    b = ahead.size
+    starts = np.nonzero(ahead < 0)[0]
+    if starts.size == 0 or starts[0] != 0:
+        raise ValueError("ahead: the first row must follow its scenario's lead")
+    targets = np.linspace(0, b, nchunks + 1)[1:-1]
+    cuts = starts[np.minimum(np.searchsorted(starts, targets), starts.size - 1)]
+    return np.unique(np.concatenate([[0], cuts, [b]])).astype(np.int64)
+
+
 def run_arrays(
     scenarios,
     control_dt: float = 0.02,
@@ -56,9 +78,15 @@ def run_arrays(
     car: Vehicle | None = None,
     every: int = 1,
     settings=None,
+    ahead=None,
 ):
     """Run the batch; returns ``(t, rec)`` with ``rec`` of shape (B, N, len(CHANNELS)),
-    recorded every ``every`` control steps."""
+    recorded every ``every`` control steps.
+
+    ``ahead``: per row, -1 where the vehicle ahead is the scenario's lead (the default),
+    or ``i - 1`` where row ``i`` follows row ``i - 1``'s car (a platoon: then the
+    scenario's ``lead_gap0`` is the gap to that car at the start, and its lead profile
+    is not used)."""
     car = car or _default_car()
     scenarios = list(scenarios)
     b = len(scenarios)
@@ -80,13 +108,16 @@ def run_arrays(
     )
     lead = lead_of(scenarios, acc.policy(state.speed))
     rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
+    ahead = _ahead(b, ahead)
     parallel = b >= PARALLEL_FROM
     kernel = closed_loop_parallel if parallel else closed_loop_serial
-    nchunks = min(b, 8 * numba.get_num_threads()) if parallel else 1
+    bounds = chunk_bounds(ahead, min(b, 8 * numba.get_num_threads()) if parallel else 1)
+    t_in = np.where(ahead < 0, lead.t_in, 0.0)
+    t_out = np.where(ahead < 0, lead.t_out, np.inf)
     s = state
     kernel(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
-           lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, MAX_RANGE, n,
-           control_dt, sub, dt, car._pv(dt), car.lv, car.maps, car.coast, every, nchunks,
+           lead.speeds, lead._travelled, lead.gap0, t_in, t_out, ahead, MAX_RANGE, n,
+           control_dt, sub, dt, car._pv(dt), car.lv, car.maps, car.coast, every, bounds,
            rec)  # fmt: skip
     return np.arange(rec.shape[1]) * every * control_dt, rec
 
@@ -98,15 +129,17 @@ def simulate(
     fuzzy: bool = True,
     car: Vehicle | None = None,
     settings=None,
+    ahead=None,
 ):
     """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
     its own safe-distance policy, under one saturation ``profile``; returns a DataFrame
     (columns in the module doc). ``fuzzy=False`` runs the fixed-gain PID baseline;
-    ``settings`` are the controller's (:func:`fuzzyacc.control.settings.load_settings`)."""
+    ``settings`` are the controller's (:func:`fuzzyacc.control.settings.load_settings`);
+    ``ahead`` makes platoons (:func:`run_arrays`)."""
     import pandas as pd
 
     scenarios = list(scenarios)
-    t, rec = run_arrays(scenarios, control_dt, profile, fuzzy, car, settings=settings)
+    t, rec = run_arrays(scenarios, control_dt, profile, fuzzy, car, settings=settings, ahead=ahead)
     frames = []
     for j, s in enumerate(scenarios):
         keep = t < s.duration - 1e-9

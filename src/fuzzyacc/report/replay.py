@@ -1,0 +1,186 @@
+"""Figures and HTML reports of recorded traffic replayed (:mod:`fuzzyacc.metrics.replay`):
+our follower over the recorded one, and platoons with their car-to-car amplification."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..metrics.run import MOVING, smoothed_acceleration
+from ..metrics.string import damps
+from ..units import ms_to_kmh
+from . import html
+
+METRICS_SHOWN = (
+    "min_gap_m",
+    "min_time_gap_s",
+    "min_ttc_s",
+    "collision",
+    "max_accel",
+    "min_accel",
+    "rms_accel",
+    "max_jerk",
+    "rms_jerk",
+    "peak_speed_kmh",
+    "final_gap_m",
+)
+
+
+def _time_gap(speed, gap):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(speed > MOVING, gap / speed, np.nan)
+
+
+def replay_figure(result, title: str) -> Figure:
+    """Speed, gap, time gap and acceleration: ours over the recorded follower."""
+    tr, frame = result.trace, result.frame
+    t = frame["t"].to_numpy()
+    v, gap = frame["speed"].to_numpy(), frame["gap"].to_numpy()
+    fig = Figure(figsize=(9, 10), layout="constrained")
+    axes = fig.subplots(4, 1, sharex=True)
+    fig.suptitle(title)
+    recorded = tr.followers >= 1
+    axes[0].plot(tr.t, ms_to_kmh(tr.speeds[0]), color="grey", lw=0.8, label="recorded leader")
+    axes[0].plot(t, ms_to_kmh(v), label="ours")
+    if recorded:
+        axes[0].plot(tr.t, ms_to_kmh(tr.speeds[1]), lw=0.9, label="recorded follower")
+        axes[1].plot(tr.t, tr.gaps[0], lw=0.9, color="C1", label="recorded follower")
+        axes[2].plot(
+            tr.t, _time_gap(tr.speeds[1], tr.gaps[0]), lw=0.9, color="C1", label="recorded follower"
+        )
+        axes[3].plot(
+            tr.t,
+            smoothed_acceleration(tr.t, tr.speeds[1]),
+            lw=0.9,
+            color="C1",
+            label="recorded follower",
+        )
+    axes[1].plot(t, gap, color="C0", label="ours")
+    axes[1].plot(t, frame["d_safe"], "--", color="C0", lw=0.8, label="our safe distance")
+    axes[2].plot(t, _time_gap(v, gap), color="C0", label="ours")
+    axes[3].plot(t, smoothed_acceleration(t, v), color="C0", label="ours")
+    labels = ("speed (km/h)", "gap (m)", "time gap (s)", "acceleration (m/s², 0.5 s mean)")
+    for ax, label in zip(axes, labels, strict=True):
+        ax.set(ylabel=label)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[2].set_ylim(0, 5)
+    axes[-1].set(xlabel="time (s)")
+    return fig
+
+
+def _side_by_side(ours: dict, recorded: dict | None) -> list[dict]:
+    return [
+        {"metric": k, "ours": ours.get(k), "recorded": (recorded or {}).get(k)}
+        for k in METRICS_SHOWN
+    ]
+
+
+def replay_report(results, heading: str) -> str:
+    """One HTML page: per trace the metrics of ours beside the recorded car's, and the
+    overlay figure."""
+    parts = [f"<p>{html.esc(heading)}</p>"]
+    for r in results:
+        parts.append(f"<h2>{html.esc(r.trace.name)}</h2>")
+        parts.append(
+            f"<p>Our car starts at the recorded follower's gap ({r.scenario.lead_gap0:.1f} m) "
+            f"and speed ({r.scenario.speed0:.2f} m/s); set speed "
+            f"{ms_to_kmh(r.scenario.set_speed):.0f} km/h, policy {html.esc(r.scenario.policy)}.</p>"
+        )
+        parts.append(html.table(_side_by_side(r.ours, r.recorded)))
+        parts.append(html.figure(replay_figure(r, r.trace.name), f"{r.trace.name}: overlay"))
+    return html.page("Recorded traffic replayed", parts)
+
+
+def platoon_figure(result, trace, title: str) -> Figure:
+    """Speeds and spacing errors down the platoon: ours, and the recorded cars."""
+    frame = result["frame"]
+    cars = int(frame["car"].max())
+    n_rec = trace.followers if result["recorded"] else 0
+    fig = Figure(figsize=(9, 8 if n_rec else 4.5), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(2 if n_rec else 1, 1, sharex=True))
+    fig.suptitle(title)
+    axes[0].plot(trace.t, ms_to_kmh(trace.speeds[0]), color="k", lw=0.8, label="head")
+    for k in range(1, cars + 1):
+        rows = frame[frame["car"] == k]
+        axes[0].plot(rows["t"], ms_to_kmh(rows["speed"]), lw=0.8, label=f"our car {k}")
+    axes[0].set(ylabel="ours: speed (km/h)")
+    if n_rec:
+        axes[1].plot(trace.t, ms_to_kmh(trace.speeds[0]), color="k", lw=0.8, label="head")
+        for k in range(1, min(cars, n_rec) + 1):
+            axes[1].plot(trace.t, ms_to_kmh(trace.speeds[k]), lw=0.8, label=trace.cars[k])
+        axes[1].set(ylabel="recorded: speed (km/h)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set(xlabel="time (s)")
+    return fig
+
+
+def frequency_figure(response) -> Figure:
+    """Car-to-car speed gain against frequency, one line per controller and car, with
+    the gain of 1 (0 dB) marked."""
+    fig = Figure(figsize=(8, 4.5), layout="constrained")
+    ax = fig.subplots()
+    for i, (controller, rows) in enumerate(response.groupby("controller", sort=False)):
+        for k, car in rows.groupby("car"):
+            ax.semilogx(
+                car["frequency_hz"],
+                20 * np.log10(car["gain"]),
+                color=f"C{i}",
+                alpha=0.4 + 0.6 * (k == 1),
+                lw=1.6 if k == 1 else 0.8,
+                label=f"{controller}" if k == 1 else None,
+            )
+    ax.axhline(0.0, color="k", lw=0.9, ls="--", label="gain 1 (0 dB)")
+    ax.set(
+        xlabel="frequency of the lead's speed oscillation (Hz)",
+        ylabel="gain car k-1 to car k (dB)",
+        title="string stability: bold the lead to car 1, thin the later cars",
+    )
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def verdict(result) -> str:
+    """The plain sentence the platoon report states."""
+    ours = "damps" if damps(result["ours"]) else "amplifies"
+    worst = max(result["ours"]["l2_ratio"], default=float("nan"))
+    text = f"Our platoon {ours} the head's disturbances (largest L2 ratio {worst:.2f})"
+    if result["recorded"] is None:
+        return text + "; no recorded platoon to set beside it."
+    rec = "damped" if damps(result["recorded"]) else "amplified"
+    rworst = max(result["recorded"]["l2_ratio"], default=float("nan"))
+    return text + f"; the recorded production platoon {rec} them (largest L2 ratio {rworst:.2f})."
+
+
+def _ratio_rows(result) -> list[dict]:
+    rows = []
+    for key in ("l2_ratio", "peak_ratio", "relative_speed_l2_ratio", "relative_speed_peak_ratio"):
+        for who in ("ours", "recorded"):
+            if result[who] is not None:
+                row = {"ratio": key, "platoon": who}
+                row.update({f"car {k + 2}/{k + 1}": r for k, r in enumerate(result[who][key])})
+                rows.append(row)
+    return rows
+
+
+def platoon_report(result, trace, heading: str, response=None) -> str:
+    """One HTML page: the verdict, amplification tables, per-car figures, the figures
+    of the run and (optionally) of the frequency test."""
+    parts = [f"<p>{html.esc(heading)}</p>", f'<p class="verdict">{html.esc(verdict(result))}</p>']
+    parts.append("<h2>Amplification from car to car (spacing error; relative speed)</h2>")
+    parts.append(html.table(_ratio_rows(result)))
+    for who in ("ours", "recorded"):
+        if result[who] is not None:
+            parts.append(f"<h2>Per car: {who}</h2>")
+            parts.append(html.table(result[who]["cars"]))
+    runs = [{"car": k, **r} for k, r in enumerate(result["ours_runs"], start=1)]
+    parts.append("<h2>Safety and comfort of our cars</h2>")
+    parts.append(html.table(runs, ["car", *METRICS_SHOWN]))
+    parts.append(html.figure(platoon_figure(result, trace, trace.name), "platoon speeds"))
+    if response is not None:
+        parts.append("<h2>Frequency test</h2>")
+        parts.append(html.figure(frequency_figure(response), "car-to-car gain"))
+    return html.page(f"Platoon behind {trace.name}", parts)
