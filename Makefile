@@ -4,7 +4,7 @@ VENV := .venv
 PEERS := .venv-peers
 export FUZZYACC_PEERS_PYTHON := $(abspath $(PEERS))/bin/python
 
-.PHONY: run test lint bench peers fuzzylite-tool clean
+.PHONY: run test lint bench peers fuzzylite-tool browser clean
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -30,6 +30,15 @@ fuzzylite-tool:
 	      >/dev/null 2>&1 || echo "note: could not install Debian's fuzzylite"; \
 	  else echo "note: Debian's fuzzylite is not installed (needs root and apt-get)"; fi; }
 
+# Debian's Chromium and ChromeDriver for the report's rendering test; the test skips,
+# saying so, where they cannot be installed.
+browser:
+	@command -v chromedriver >/dev/null 2>&1 || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	      chromium chromium-driver) >/dev/null 2>&1 || echo "note: could not install chromium"; \
+	  else echo "note: chromium is not installed (needs root and apt-get)"; fi; }
+
 run: $(VENV)/.installed
 	$(VENV)/bin/fuzzyacc run paper --out out --json out/paper.jsonl
 
@@ -37,7 +46,7 @@ lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check src tests bench
 	$(VENV)/bin/ruff format --check src tests bench
 
-test: $(VENV)/.installed $(PEERS)/.installed fuzzylite-tool lint
+test: $(VENV)/.installed $(PEERS)/.installed fuzzylite-tool browser lint
 	$(VENV)/bin/python -m pytest -q
 
 bench: $(VENV)/.installed $(PEERS)/.installed

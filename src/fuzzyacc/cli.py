@@ -149,7 +149,7 @@ def _write_atomic(path: Path, text: str) -> None:
 
 
 def _fmt(value) -> str:
-    if value is None:
+    if value is None or (isinstance(value, float) and not np.isfinite(value)):
         return "-"
     if isinstance(value, bool | np.bool_):
         return "yes" if value else "no"
@@ -319,6 +319,63 @@ def cmd_replay(args) -> None:
         print(f"wrote {args.report}")
 
 
+def _progress(total_label: str):
+    """A progress callback: a rich bar in a terminal, nothing in CI or when piped."""
+    import os
+
+    if not sys.stderr.isatty() or os.environ.get("CI"):
+        return None, None
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    bar = Progress("[progress.description]{task.description}", BarColumn(),
+                   MofNCompleteColumn(), TimeRemainingColumn(), transient=True)  # fmt: skip
+    task = bar.add_task(total_label, total=None)
+    bar.start()
+    return bar, lambda done, total: bar.update(task, completed=done, total=total)
+
+
+SUITE_SHOWN = ("scenario", "beyond_authority", "safety_pass", "iso_pass", "collision_s",
+               "takeover_request_s", "min_gap_m", "min_time_gap_s", "min_decel_2s")  # fmt: skip
+
+
+def cmd_suite(args) -> None:
+    import pandas as pd
+
+    from .control.settings import load_settings
+    from .metrics.suite import run_suite
+    from .scenario.library import resolve
+
+    if args.seed is not None and args.seed < 0:
+        raise UserError(f"--seed: must be >= 0, got {args.seed}")
+    cases = resolve(args.suite, seed=args.seed)  # every file is checked first
+    settings = load_settings(args.settings)
+    bar, progress = _progress(f"suite {args.suite}")
+    try:
+        runs, rows = run_suite([s for s, _ in cases], args.profile,
+                               args.controller == "fuzzy-pid", settings, progress)  # fmt: skip
+    finally:
+        if bar is not None:
+            bar.stop()
+    for r in rows:
+        r["controller"] = args.controller
+    table = pd.DataFrame(rows)
+    print(f"controller {args.controller}, default profile {args.profile}")
+    print(table[list(SUITE_SHOWN)].astype(object).map(_fmt).to_string(index=False))
+    safe, iso = int(table.safety_pass.sum()), int(table.iso_pass.sum())
+    print(f"\n{safe} of {len(rows)} pass the safety check, {iso} of {len(rows)} the ISO checks")
+    if args.json:
+        _write_atomic(Path(args.json), _json_lines(rows))
+        print(f"wrote {args.json}")
+    if args.report:
+        from .report.suite import suite_report
+
+        heading = (f"suite {args.suite}: {len(rows)} scenarios, controller {args.controller}, "
+                   f"default profile {args.profile}")  # fmt: skip
+        page = suite_report(f"fuzzyacc suite {args.suite}", heading, cases, runs, rows, settings)
+        _write_atomic(Path(args.report), page)
+        print(f"wrote {args.report}")
+
+
 FREQUENCIES_HZ = (0.01, 0.02, 0.04, 0.07, 0.1, 0.2, 0.4)
 
 
@@ -391,12 +448,12 @@ def _platoon_json(args, trace, result, response) -> dict:
     return out
 
 
-def _controller_arguments(p) -> None:
+def _controller_arguments(p, profile: str = "paper") -> None:
     p.add_argument(
         "--profile",
-        default="paper",
+        default=profile,
         choices=("paper", "iso15622"),
-        help="saturation profile (default: paper, +-3 m/s^2)",
+        help=f"saturation profile (default: {profile}; a scenario's own comes first)",
     )
     p.add_argument(
         "--controller",
@@ -458,6 +515,13 @@ def parser() -> argparse.ArgumentParser:
     _controller_arguments(r)
     r.add_argument("--trace", action="store_true", help="also write the time series (--out)")
     r.set_defaults(func=cmd_run)
+    su = sub.add_parser("suite", help="run a suite of scenarios; safety and ISO checks, report")
+    su.add_argument("suite", help="suite name (standard), group (paper) or folder of files")
+    su.add_argument("--json", help="write the figures as JSON Lines, one object per scenario")
+    su.add_argument("--report", help="write an HTML report (self-contained)")
+    _controller_arguments(su, profile="iso15622")
+    su.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
+    su.set_defaults(func=cmd_suite)
     rp = sub.add_parser("replay", help="our ACC behind a recorded leader, beside the recorded car")
     rp.add_argument("trace", help="trace file (pair, raw OpenACC, csv), folder, or bundled "
                     "name (openacc, platoon7, platoon7_f2_Tesla_Model3, ...)")  # fmt: skip

@@ -12,6 +12,7 @@ from fuzzyacc.vehicle import DEFAULT_DT, Vehicle
 COLUMNS = {
     "scenario",
     "t",
+    "lead_id",
     "speed",
     "acceleration",
     "a_des",

@@ -3,6 +3,8 @@ same as a single replay, and chunking for threads never splits a platoon."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -47,19 +49,22 @@ def test_trace_starts_use_the_recorded_cars_then_the_safe_distance():
     assert starts[1] == (tr.speeds[1][0], -1.0) and starts[2][1] == -1.0
 
 
-def test_chunks_never_split_a_platoon_and_threads_change_nothing(monkeypatch):
+def test_chunks_never_split_a_platoon(monkeypatch):
     ahead = platoon_ahead([3, 4, 1, 5, 2])
     assert list(ahead[:8]) == [-1, 0, 1, -1, 3, 4, 5, -1]
     for n in (1, 2, 3, 5, 8):
         bounds = chunk_bounds(ahead, n)
         assert bounds[0] == 0 and bounds[-1] == ahead.size
         assert all(ahead[b] == -1 for b in bounds[:-1])
-    heads = [_brake_head(12.0)] * 20
-    starts = [[(20.0, -1.0)] * 4] * 20
-    serial = simulate_platoons(heads, starts)  # 80 rows: the threaded kernel
-    monkeypatch.setattr(closed_loop, "PARALLEL_FROM", 10**9)
-    threaded = simulate_platoons(heads, starts)
-    np.testing.assert_allclose(threaded["speed"], serial["speed"], atol=0)
+    # 20 platoons in one batch (many chunks) run as each alone: nothing crosses a chunk
+    monkeypatch.setattr(closed_loop, "PARALLEL_FROM", 10**9)  # the threaded kernel's code
+    heads = [dataclasses.replace(_brake_head(12.0), name=f"p{i}", speed0=15.0 + i * 0.5)
+             for i in range(20)]  # fmt: skip
+    together = simulate_platoons(heads, [[(h.speed0, -1.0)] * 4 for h in heads])
+    for h in (heads[0], heads[7], heads[19]):
+        alone = simulate_platoons([h], [[(h.speed0, -1.0)] * 4])
+        mine = together[together["platoon"] == h.name]
+        np.testing.assert_array_equal(mine["speed"].to_numpy(), alone["speed"].to_numpy())
 
 
 def test_ahead_must_chain_to_the_row_before():

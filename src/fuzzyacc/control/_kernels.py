@@ -48,9 +48,13 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
     A_VR,
     A_GAINED,
     A_V_PREV,
+    A_TRK_R,
+    A_TRK_V,
+    A_TRK_AGE,
     A_N,
-) = range(23)
+) = range(26)
 A_CC, A_FC = A_CC_INT, A_FC_INT  # first column of each PID's state
+NO_TRACK = -1.0  # A_TRK_R without a target track
 
 # per-row parameters: set speed (m/s) and the safe-distance policy
 R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
@@ -76,8 +80,10 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     G_FLOOR_JERK,
     G_FLOOR_VREF,
     G_TABLE,
+    G_TRACK_HOLD,
+    G_FLOOR_BRAKING,
     G_N,
-) = range(20)
+) = range(22)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
@@ -158,6 +164,21 @@ def closing_need(rng, vr, d0):
     if room <= 0.0:
         return -math.inf
     return -vr * vr / (2.0 * room)
+
+
+@_inline
+def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from):
+    """``-v² / (2 (d - d0 + v_lead² / (2 b)))`` behind a lead braking at ``b = -lead_acc``
+    (m/s²): the constant deceleration that stops the host at the standstill gap behind
+    the point where the lead will stop. +inf (no need) while the lead brakes at less
+    than ``braking_from``; -inf where even that room is gone."""
+    brake = -lead_acc
+    if brake <= braking_from or v <= 0.0:
+        return math.inf
+    room = rng - d0 + lead_speed * lead_speed / (2.0 * brake)
+    if room <= 0.0:
+        return -math.inf
+    return -v * v / (2.0 * room)
 
 
 @_inline
@@ -258,7 +279,10 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
             lead_need = min(lead_acc, 0.0) + opening + surplus
             fade = math.exp(-max(-vr, 0.0) / G[G_FLOOR_VREF])
             closing = closing_need(rng, vr, R[b, R_D0]) + opening + surplus * fade
-            floor = min(lead_need, closing)
+            # and, behind a braking lead, stopping behind where it will stop: no
+            # relaxation, a long gap is already in the room it counts
+            stopping = stopping_need(rng, v, lead_speed, lead_acc, R[b, R_D0], G[G_FLOOR_BRAKING])
+            floor = min(lead_need, closing, stopping)
     # bumpless transfer: the controller taking over starts from the applied command,
     # and the difference fades with the transfer time constant
     a_prev = A[b, A_PREV]
@@ -315,12 +339,30 @@ def table_lookup(table, Kc, c, x, out, j):
 
 
 @_inline
+def track(A, G, b, rng, rate):
+    """The target track: a target the radar loses (a dropout, a moment out of view) is
+    held, its range extrapolated with its last range rate, for up to ``G_TRACK_HOLD`` s,
+    then dropped. Returns the range and range rate the controller acts on."""
+    if rng >= 0.0:
+        A[b, A_TRK_R], A[b, A_TRK_V], A[b, A_TRK_AGE] = rng, rate, 0.0
+        return rng, rate
+    age = A[b, A_TRK_AGE] + G[G_DT]
+    if A[b, A_TRK_R] >= 0.0 and age <= G[G_TRACK_HOLD] + 1e-9:
+        A[b, A_TRK_AGE] = age
+        A[b, A_TRK_R] = max(A[b, A_TRK_R] + A[b, A_TRK_V] * G[G_DT], 0.0)
+        return A[b, A_TRK_R], A[b, A_TRK_V]
+    A[b, A_TRK_R] = NO_TRACK
+    return NO_TRACK, 0.0
+
+
+@_inline
 def step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_table, lo, hi,
               rng, rate, v, a, xcc, xfc, dkcc, dkfc, out):  # fmt: skip
     """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``."""
     for b in range(lo, hi):
         j = b - lo
-        prepare(A, R, Kc, b, rng[j], rate[j], v[j], a[j], xcc, xfc, j)
+        r, rr = track(A, G, b, rng[j], rate[j])
+        prepare(A, R, Kc, b, r, rr, v[j], a[j], xcc, xfc, j)
     if G[G_FUZZY] > 0.5 and G[G_TABLE] > 0.5:
         for j in range(hi - lo):
             table_lookup(cc_table, Kc, CC, xcc, dkcc, j)

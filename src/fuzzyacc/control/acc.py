@@ -14,6 +14,8 @@ closed-loop simulator runs the very same code for whole runs.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from . import _kernels as K
@@ -35,6 +37,8 @@ class ACC:
     fuzzy : schedule the gains with the fuzzy engines (False: the base gains)
     settings : :class:`.settings.ACCSettings` (``load_settings(file)``); the shipped ones
         by default
+    time_gap : array (B,), s, optional: the drivers' time-gap settings, overriding the
+        policy's (NaN: the policy's)
     """
 
     def __init__(
@@ -45,6 +49,7 @@ class ACC:
         policy="constant-time-gap",
         fuzzy: bool = True,
         settings=None,
+        time_gap=None,
     ):
         set_speed = np.atleast_1d(np.asarray(set_speed, dtype=float))
         b = set_speed.size
@@ -53,6 +58,11 @@ class ACC:
         self.profile = load_profiles(settings)[profile]
         names = [policy] * b if isinstance(policy, str) else list(policy)
         self.policy = SafeDistance.of(names, settings)
+        if time_gap is not None:  # per row, NaN: the policy's own
+            tg = np.broadcast_to(np.asarray(time_gap, dtype=float), (b,))
+            self.policy = replace(
+                self.policy, time_gap=np.where(np.isnan(tg), self.policy.time_gap, tg)
+            )
         lo, hi = self.profile.a_min, self.profile.a_max
         self.cc, self.fc = (
             FuzzyPID(getattr(settings, which), settings.engine(which), dt, lo, hi, fixed=not fuzzy)
@@ -63,6 +73,7 @@ class ACC:
         self.G = _settings_vector(settings, dt, self.profile, fuzzy)
         self.Kc = np.stack([self.cc.row, self.fc.row])
         self.A = np.zeros((b, K.A_N))
+        self.A[:, K.A_TRK_R] = K.NO_TRACK
         n = settings.gain_table
         tables = (self.cc.table(n), self.fc.table(n)) if n and fuzzy else (_NO_TABLE, _NO_TABLE)
         self.plans = (
@@ -128,5 +139,7 @@ def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
     g[K.G_FLOOR_VREF] = s.floor_closing_speed
     g[K.G_FUZZY] = 1.0 if fuzzy else 0.0
     g[K.G_TABLE] = 1.0 if s.gain_table else 0.0
+    g[K.G_TRACK_HOLD] = s.target_hold
+    g[K.G_FLOOR_BRAKING] = s.floor_lead_braking
     profile.settings(g)
     return g

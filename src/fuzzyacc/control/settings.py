@@ -95,6 +95,8 @@ class ACCSettings(_Strict):
     floor_relaxation: tuple[NonNegative, NonNegative]
     floor_jerk: Positive
     floor_closing_speed: Positive
+    target_hold: NonNegative = 0.5  # s: a lost radar target is held this long
+    floor_lead_braking: NonNegative = 1.5  # m/s²: lead braking from which the stop counts
     gain_table: Annotated[int, Field(ge=0)] = 0  # points per axis; 0: exact evaluation
     source: str = _SHIPPED  # where it was read: engine files are relative to it
 

@@ -8,6 +8,9 @@ against the safe distance (following).
   follow test starts settled), the largest excursion either way.
 
 Bands: speed 1 km/h; spacing ``max(2 m, 5 % of the safe distance)``.
+
+RMS errors (:func:`rms_errors`): of the gap against the safe distance while a vehicle is
+in lane (m), of the speed against the set speed while none is (km/h).
 """
 
 from __future__ import annotations
@@ -57,3 +60,18 @@ def spacing_tracking(t, gap, d_safe) -> dict:
     err = (gap - d_safe)[seen]
     band = np.maximum(SPACING_BAND_M, SPACING_BAND_FRACTION * d_safe[seen])
     return {"settling_time_s": settling_time(t[seen], err, band), "overshoot": overshoot(err, band)}
+
+
+def rms_errors(frame, set_speed: float) -> dict:
+    """``rms_spacing_error_m``: RMS of gap - safe distance while a vehicle is in lane;
+    ``rms_speed_error_kmh``: RMS of speed - set speed while none is (cruise). None where
+    the run has no such time."""
+    gap = frame["gap"].to_numpy(dtype=float)
+    seen = np.isfinite(gap)
+    spacing = gap[seen] - frame["d_safe"].to_numpy(dtype=float)[seen]
+    speed = ms_to_kmh(frame["speed"].to_numpy(dtype=float)[~seen] - set_speed)
+
+    def rms(x):
+        return float(np.sqrt(np.mean(np.square(x)))) if x.size else None
+
+    return {"rms_spacing_error_m": rms(spacing), "rms_speed_error_kmh": rms(speed)}

@@ -10,16 +10,18 @@ from ..metrics.run import smoothed_acceleration
 from ..units import ms_to_kmh
 
 
-def run_figure(frame, scenario, title: str, profile=None) -> Figure:
-    """Speed, acceleration and (with a lead) gap panels of one scenario's run.
+def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = False) -> Figure:
+    """Speed, acceleration and (with a lead) gap panels of one scenario's run, and with
+    ``mode_gear`` a panel of the ACC's mode and the gear.
 
     ``frame``: its rows of :func:`fuzzyacc.sim.simulate`; ``profile``: the saturation
     profile, whose limits are drawn.
     """
     t = frame["t"].to_numpy()
     has_lead = np.isfinite(frame["gap"].to_numpy()).any()
-    fig = Figure(figsize=(8, 8.4 if has_lead else 6), layout="constrained")
-    axes = fig.subplots(3 if has_lead else 2, 1, sharex=True)
+    n = 2 + has_lead + mode_gear
+    fig = Figure(figsize=(8, 2.1 + 2.1 * n), layout="constrained")
+    axes = fig.subplots(n, 1, sharex=True)
     fig.suptitle(title)
     ax = axes[0]
     ax.plot(t, ms_to_kmh(frame["speed"]), label="host")
@@ -41,6 +43,14 @@ def run_figure(frame, scenario, title: str, profile=None) -> Figure:
         ax.plot(t, frame["gap"], label="gap")
         ax.plot(t, frame["d_safe"].where(frame["gap"].notna()), "--", label="safe distance")
         ax.set(ylabel="distance (m)")
+        ax.legend(loc="best", fontsize=8)
+    if mode_gear:
+        ax = axes[-1]
+        ax.step(t, frame["gear"], where="post", label="gear")
+        following = (frame["mode"] == "FC").to_numpy()
+        ax.fill_between(t, 0, 6.5, where=following, step="post", alpha=0.15, color="C2",
+                        label="following (FC)")  # fmt: skip
+        ax.set(ylabel="gear", ylim=(0, 6.5))
         ax.legend(loc="best", fontsize=8)
     axes[-1].set(xlabel="time (s)")
     for ax in axes:

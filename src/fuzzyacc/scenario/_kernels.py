@@ -3,7 +3,10 @@ Python classes (:class:`.lead.Lead`, :func:`.radar.radar`) both call."""
 
 from __future__ import annotations
 
+import math
+
 import numba as nb
+import numpy as np
 
 NO_TARGET = -1.0
 
@@ -49,3 +52,70 @@ def lead_batch(times, speeds, travelled, t, dist, speed):
 def radar_batch(gap, relative_speed, present, max_range, rng, rate):
     for b in range(gap.shape[0]):
         rng[b], rate[b] = radar_row(gap[b], relative_speed[b], present[b], max_range)
+
+
+# radar model parameters, per row
+RD_RANGE, RD_RANGE_NOISE, RD_RATE_NOISE, RD_DROPOUT, RD_LATENCY, RD_SEED, RD_N = range(7)
+
+_U53 = 1.0 / 9007199254740992.0  # 2**-53
+
+
+@_inline
+def _mix(z):
+    """splitmix64's finaliser: a bijective scramble of a 64-bit word."""
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+@_inline
+def uniform(seed, step, channel):
+    """A uniform number in (0, 1) that depends only on ``(seed, step, channel)``: the
+    noise of a run does not depend on its place in a batch or on the threads."""
+    z = _mix(np.uint64(seed) + np.uint64(0x9E3779B97F4A7C15))
+    z = _mix(z ^ np.uint64(step))
+    z = _mix(z ^ np.uint64(channel))
+    return (float(z >> np.uint64(11)) + 0.5) * _U53
+
+
+@_inline
+def normal(seed, step, channel):
+    """A standard normal number (Box-Muller on two of :func:`uniform`'s channels)."""
+    u1 = uniform(seed, step, 2 * channel)
+    u2 = uniform(seed, step, 2 * channel + 1)
+    return math.sqrt(-2.0 * math.log(u1)) * math.cos(2.0 * math.pi * u2)
+
+
+@_inline
+def sensed(rng, rate, Rd, b, step):
+    """What the radar reports of a true range and range rate (m, m/s): gone with
+    probability ``RD_DROPOUT``, else with Gaussian noise of the given standard deviations
+    (the range never below 0). No target stays no target."""
+    if rng < 0.0:
+        return NO_TARGET, 0.0
+    seed = int(Rd[b, RD_SEED])
+    if Rd[b, RD_DROPOUT] > 0.0 and uniform(seed, step, 7) < Rd[b, RD_DROPOUT]:
+        return NO_TARGET, 0.0
+    if Rd[b, RD_RANGE_NOISE] > 0.0:
+        rng = max(rng + Rd[b, RD_RANGE_NOISE] * normal(seed, step, 0), 0.0)
+    if Rd[b, RD_RATE_NOISE] > 0.0:
+        rate = rate + Rd[b, RD_RATE_NOISE] * normal(seed, step, 1)
+    return rng, rate
+
+
+@_inline
+def grade_at(xs, gs, b, x, k):
+    """Grade (rise over run) of row ``b``'s road at distance ``x`` (m), piecewise linear
+    between knots ``xs`` (held beyond them), and the knot index to start from next."""
+    last = xs.shape[1] - 1
+    if k < 0 or xs[b, min(k, last)] > x:
+        k = 0
+    while k < last and xs[b, k + 1] <= x:
+        k += 1
+    if x <= xs[b, 0]:
+        return gs[b, 0], k
+    if k >= last:
+        return gs[b, last], k
+    span = xs[b, k + 1] - xs[b, k]
+    w = (x - xs[b, k]) / span if span > 0.0 else 1.0
+    return gs[b, k] + w * (gs[b, k + 1] - gs[b, k]), k

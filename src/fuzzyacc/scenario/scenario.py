@@ -1,10 +1,14 @@
-"""A closed-loop test: the host's start and set speed, and the vehicle ahead.
+"""A closed-loop test: the host's start and set speed, the vehicles around it, the road
+and the radar.
 
 SI units (s, m, m/s). The lead follows a piecewise-linear speed profile (knots
 ``lead_times``, ``lead_speeds``, held after the last) and is in the host's lane over
 [``lead_in``, ``lead_out``): a cut-in enters at ``lead_in`` ``lead_gap0`` ahead of the
 host, a cut-out leaves at ``lead_out``. ``lead_gap0 < 0`` starts the lead at the safe
-distance of the controller's policy.
+distance of the controller's policy. ``others`` are more vehicles of the same kind; the
+radar sees the nearest of those in lane. The road has a grade (rise over run, piecewise
+linear against the distance the host has driven) and an adhesion (a factor on the
+tyres' friction coefficient).
 """
 
 from __future__ import annotations
@@ -12,6 +16,31 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+
+
+@dataclass(frozen=True)
+class OtherVehicle:
+    """A vehicle besides the lead: speed profile knots (s, m/s), gap when it enters the
+    host's lane (m; < 0: the safe distance), and the lane window (s)."""
+
+    times: list[float]
+    speeds: list[float]
+    gap0: float
+    t_in: float = 0.0
+    t_out: float = np.inf
+    name: str = ""
+
+
+@dataclass(frozen=True)
+class Radar:
+    """The radar: range (m), noise standard deviations of range (m) and range rate
+    (m/s), the probability that a control step's report is lost, and the latency (s)."""
+
+    max_range: float = 150.0
+    range_noise: float = 0.0
+    rate_noise: float = 0.0
+    dropout: float = 0.0
+    latency: float = 0.0
 
 
 @dataclass
@@ -27,7 +56,24 @@ class Scenario:
     lead_out: float = np.inf  # s: in lane until
     description: str = ""
     policy: str = "constant-time-gap"  # safe-distance policy of the host's ACC
+    others: list[OtherVehicle] = field(default_factory=list)
+    road_x: list[float] = field(default_factory=lambda: [0.0])  # m driven
+    road_grade: list[float] = field(default_factory=lambda: [0.0])  # rise over run
+    adhesion: float = 1.0  # factor on the tyres' friction coefficient
+    radar: Radar = field(default_factory=Radar)
+    seed: int = 0  # of the radar's noise and dropouts
+    beyond_authority: bool = False  # built to need more than the ACC may command
+    vehicle: str | None = None  # the host's vehicle file or built-in name; the run's if None
+    profile: str | None = None  # saturation profile; the run's if None
+    control_dt: float | None = None  # s; the run's if None
+    time_gap: float | None = None  # s: overrides the policy's time gap
 
     @property
     def has_lead(self) -> bool:
-        return bool(np.isfinite(self.lead_in))
+        return bool(np.isfinite(self.lead_in) or self.others)
+
+    def vehicles(self) -> list[OtherVehicle]:
+        """The lead (never in lane where there is none) and the others."""
+        lead = OtherVehicle(list(self.lead_times), list(self.lead_speeds), self.lead_gap0,
+                            self.lead_in, self.lead_out, "lead")  # fmt: skip
+        return [lead, *self.others]

@@ -9,7 +9,9 @@ and scenario, SI units, the state at time ``t`` and the command computed from it
 ``a_des`` (m/s², the upper controller's command), ``gap`` (m, bumper to bumper; NaN
 without a vehicle in lane), ``d_safe`` (m), ``lead_speed`` (m/s, NaN without one),
 ``radar_range`` (m, -1 for none), ``mode`` (``CC``/``FC``), ``holding`` (standstill
-hold), ``gear``, ``throttle`` (0..1), ``brake_pressure`` (MPa), ``position`` (m).
+hold), ``gear``, ``throttle`` (0..1), ``brake_pressure`` (MPa), ``position`` (m),
+``lead_id`` (which of the scenario's vehicles is the one in lane ahead: 0 the lead, 1..
+its others in order; -1 none).
 """
 
 from __future__ import annotations
@@ -20,8 +22,16 @@ import numba
 import numpy as np
 
 from ..control.acc import ACC
+from ..scenario._kernels import (
+    RD_DROPOUT,
+    RD_LATENCY,
+    RD_N,
+    RD_RANGE,
+    RD_RANGE_NOISE,
+    RD_RATE_NOISE,
+    RD_SEED,
+)
 from ..scenario.lead import Lead
-from ..scenario.radar import MAX_RANGE
 from ..vehicle import DEFAULT_DT, Vehicle
 from ._loop import CHANNELS, N_CH, closed_loop_parallel, closed_loop_serial
 
@@ -35,17 +45,48 @@ def _default_car() -> Vehicle:
 
 
 def lead_of(scenarios, d_start) -> Lead:
-    """The batch's leads; ``lead_gap0 < 0`` means the safe distance at the start."""
-    k = max(len(s.lead_times) for s in scenarios)
+    """The batch's vehicles, flattened (scenario by scenario, :meth:`Scenario.vehicles`);
+    a ``gap0 < 0`` is the safe distance of its host at the start (``d_start``)."""
+    cars = [(b, o) for b, s in enumerate(scenarios) for o in s.vehicles()]
+    k = max(len(o.times) for _, o in cars)
     pad = lambda xs: list(xs) + [xs[-1]] * (k - len(xs))  # noqa: E731
-    gap0 = np.array([s.lead_gap0 for s in scenarios], dtype=float)
+    gap0 = np.array([o.gap0 for _, o in cars], dtype=float)
+    host = np.array([b for b, _ in cars])
     return Lead(
-        np.array([pad(s.lead_times) for s in scenarios], dtype=float),
-        np.array([pad(s.lead_speeds) for s in scenarios], dtype=float),
-        np.where(gap0 < 0, d_start, gap0),
-        np.array([s.lead_in for s in scenarios], dtype=float),
-        np.array([s.lead_out for s in scenarios], dtype=float),
+        np.array([pad(o.times) for _, o in cars], dtype=float),
+        np.array([pad(o.speeds) for _, o in cars], dtype=float),
+        np.where(gap0 < 0, np.asarray(d_start)[host], gap0),
+        np.array([o.t_in for _, o in cars], dtype=float),
+        np.array([o.t_out for _, o in cars], dtype=float),
     )
+
+
+def _first(scenarios) -> np.ndarray:
+    """Index of each scenario's first vehicle in :func:`lead_of`'s rows, and the end."""
+    return np.cumsum([0] + [len(s.vehicles()) for s in scenarios]).astype(np.int64)
+
+
+def _road(scenarios):
+    k = max(len(s.road_x) for s in scenarios)
+    pad = lambda xs: list(xs) + [xs[-1]] * (k - len(xs))  # noqa: E731
+    xs = np.array([pad(s.road_x) for s in scenarios], dtype=float)
+    grade = np.array([pad(s.road_grade) for s in scenarios], dtype=float)
+    return xs, grade, np.array([s.adhesion for s in scenarios], dtype=float)
+
+
+def _radar(scenarios, control_dt: float):
+    """Per-row radar parameters (``RD_*`` columns) and the history it needs (steps)."""
+    rd = np.zeros((len(scenarios), RD_N))
+    for b, s in enumerate(scenarios):
+        r = s.radar
+        rd[b, RD_RANGE], rd[b, RD_RANGE_NOISE], rd[b, RD_RATE_NOISE] = (
+            r.max_range,
+            r.range_noise,
+            r.rate_noise,
+        )
+        rd[b, RD_DROPOUT], rd[b, RD_SEED] = r.dropout, s.seed
+        rd[b, RD_LATENCY] = round(r.latency / control_dt)
+    return rd, int(rd[:, RD_LATENCY].max()) + 1
 
 
 def _ahead(b: int, ahead) -> np.ndarray:
@@ -105,20 +146,20 @@ def run_arrays(
         [s.policy for s in scenarios],
         fuzzy,
         settings,
+        [np.nan if s.time_gap is None else s.time_gap for s in scenarios],
     )
     lead = lead_of(scenarios, acc.policy(state.speed))
     rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
     ahead = _ahead(b, ahead)
     parallel = b >= PARALLEL_FROM
     kernel = closed_loop_parallel if parallel else closed_loop_serial
-    bounds = chunk_bounds(ahead, min(b, 8 * numba.get_num_threads()) if parallel else 1)
-    t_in = np.where(ahead < 0, lead.t_in, 0.0)
-    t_out = np.where(ahead < 0, lead.t_out, np.inf)
+    bounds = chunk_bounds(ahead, min(b, 8 * numba.get_num_threads()))  # serial: in turn
+    rd, nbuf = _radar(scenarios, control_dt)
     s = state
     kernel(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
-           lead.speeds, lead._travelled, lead.gap0, t_in, t_out, ahead, MAX_RANGE, n,
-           control_dt, sub, dt, car._pv(dt), car.lv, car.maps, car.coast, every, bounds,
-           rec)  # fmt: skip
+           lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, _first(scenarios),
+           ahead, rd, *_road(scenarios), n, control_dt, sub, dt, car._pv(dt), car.lv,
+           car.maps, car.coast, every, bounds, nbuf, rec)  # fmt: skip
     return np.arange(rec.shape[1]) * every * control_dt, rec
 
 
@@ -132,22 +173,48 @@ def simulate(
     ahead=None,
 ):
     """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
-    its own safe-distance policy, under one saturation ``profile``; returns a DataFrame
-    (columns in the module doc). ``fuzzy=False`` runs the fixed-gain PID baseline;
-    ``settings`` are the controller's (:func:`fuzzyacc.control.settings.load_settings`);
-    ``ahead`` makes platoons (:func:`run_arrays`)."""
+    its own safe-distance policy; returns a DataFrame (columns in the module doc).
+
+    A scenario's own ``vehicle``, ``profile`` (saturation) and ``control_dt`` take the
+    place of the arguments, which are the defaults; scenarios that differ in them run
+    in separate batches. ``fuzzy=False`` runs the fixed-gain PID baseline; ``settings``
+    are the controller's (:func:`fuzzyacc.control.settings.load_settings`); ``ahead``
+    makes platoons (:func:`run_arrays`; one batch)."""
     import pandas as pd
 
     scenarios = list(scenarios)
-    t, rec = run_arrays(scenarios, control_dt, profile, fuzzy, car, settings=settings, ahead=ahead)
-    frames = []
-    for j, s in enumerate(scenarios):
-        keep = t < s.duration - 1e-9
-        data = {"scenario": s.name, "t": t[keep]}
-        data.update({key: rec[j, keep, k] for k, key in enumerate(CHANNELS)})
-        frame = pd.DataFrame(data)
-        frame["mode"] = np.where(frame.pop("following") > 0.5, "FC", "CC")
-        frame["holding"] = frame["holding"] > 0.5
-        frame["gear"] = frame["gear"].astype(int)
-        frames.append(frame)
+    groups: dict[tuple, list[int]] = {}
+    for i, s in enumerate(scenarios):
+        key = (s.vehicle, s.profile or profile, s.control_dt or control_dt)
+        groups.setdefault(key, []).append(i)
+    if ahead is not None and len(groups) > 1:
+        raise ValueError("a platoon's scenarios must share vehicle, profile and control rate")
+    frames: list = [None] * len(scenarios)
+    for (vehicle, prof, dt), rows in groups.items():
+        batch = [scenarios[i] for i in rows]
+        the_car = car if vehicle is None else _car(vehicle)
+        t, rec = run_arrays(batch, dt, prof, fuzzy, the_car, settings=settings, ahead=ahead)
+        for j, (i, s) in enumerate(zip(rows, batch, strict=True)):
+            frames[i] = _frame(s, t, rec[j])
     return pd.concat(frames, ignore_index=True)
+
+
+def _frame(s, t, rec):
+    import pandas as pd
+
+    keep = t < s.duration - 1e-9
+    data = {"scenario": s.name, "t": t[keep]}
+    data.update({key: rec[keep, k] for k, key in enumerate(CHANNELS)})
+    frame = pd.DataFrame(data)
+    frame["mode"] = np.where(frame.pop("following") > 0.5, "FC", "CC")
+    frame["holding"] = frame["holding"] > 0.5
+    frame["gear"] = frame["gear"].astype(int)
+    frame["lead_id"] = frame["lead_id"].astype(int)
+    return frame
+
+
+@cache
+def _car(spec: str) -> Vehicle:
+    from ..vehicle import load_vehicle
+
+    return Vehicle(load_vehicle(spec))

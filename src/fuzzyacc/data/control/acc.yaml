@@ -71,6 +71,16 @@ floor_closing_speed: 2.0       # m/s
 # command down at most this fast: ISO 15622's comfort jerk at speed, so no step in the
 # command exceeds it [est]
 floor_jerk: 2.5                # m/s^3
+# a third need, behind a lead that brakes harder than this (beyond gentle service
+# braking: it may be stopping): the deceleration that stops the host at the standstill
+# gap behind where the lead will stop. It binds when the host comes in fast on a lead
+# braking to a stop (a gap closed at speed, US06's last stop); below the threshold the
+# lead's own braking (relaxed as above) is the need, as in steady following [est]
+floor_lead_braking: 1.5        # m/s^2
+# target track: a target the radar loses (a dropout, a glint) is held this long, its
+# range extrapolated with its last range rate, before the ACC goes back to cruise, as
+# production radars track targets through short losses [est]
+target_hold: 0.5               # s
 # fuzzy evaluation in the closed loop: 0 evaluates the engines exactly (exact centroids)
 # at every step; N >= 2 interpolates their outputs bilinearly on an N x N table over the
 # input universes instead, about 3 times faster for large batches. At 241 points the

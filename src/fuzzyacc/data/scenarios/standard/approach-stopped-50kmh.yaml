@@ -1,0 +1,6 @@
+# Approach a stopped vehicle from 50 km/h; the radar sees it from 150 m. Within
+# authority: stopping in 147 m from 50 km/h needs 0.66 m/s².
+description: approach a stopped vehicle from 50 km/h, stop behind it
+duration_s: 60
+host: {speed_kmh: 50, set_speed_kmh: 50, profile: iso15622}
+lead: {gap_m: 250, speed_kmh: 0}

@@ -1,0 +1,5 @@
+# A drive cycle as the lead's speed: EPA highway (HWFET). The host starts stopped 5 m behind the lead.
+description: follow a lead driving the EPA highway (HWFET) cycle
+duration_s: 765
+host: {speed_kmh: 0, set_speed_kmh: 140, profile: iso15622}
+lead: {gap_m: 5, cycle: hwfet}

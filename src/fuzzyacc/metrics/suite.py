@@ -1,0 +1,71 @@
+"""A suite of scenarios run and scored: per scenario the run metrics (:mod:`.run`), the
+safety figures (:mod:`.safety`), the ISO 15622 checks (:mod:`.comfort`) and the RMS
+tracking errors (:mod:`.tracking`), and whether it passes.
+
+- ``collision_s``: the first time the gap reached zero (None if never).
+- ``safety_pass``: within ACC's authority, no collision; for a scenario built beyond it
+  (``beyond_authority``), a takeover request raised, and before any collision.
+- ``iso_pass``: the ISO 15622 checks against the ``iso15622`` profile's limits, whatever
+  profile ran.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..control.saturation import load_profiles
+from ..sim.closed_loop import simulate
+from .comfort import comfort_metrics
+from .run import run_metrics
+from .safety import safety_metrics
+from .tracking import rms_errors
+
+BATCH = 8  # scenarios per batch: the progress a caller sees
+
+
+def collision_time(frame) -> float | None:
+    gap = frame["gap"].to_numpy(dtype=float)
+    hit = np.nonzero(np.isfinite(gap) & (gap <= 0.0))[0]
+    return float(frame["t"].to_numpy()[hit[0]]) if hit.size else None
+
+
+def score(frame, scenario, profiles, default_profile: str) -> dict:
+    """Every figure of one scenario's run, JSON-ready."""
+    ran = profiles[scenario.profile or default_profile]
+    out = {"scenario": scenario.name, "profile": ran.name,
+           "beyond_authority": scenario.beyond_authority}  # fmt: skip
+    out.update(run_metrics(frame, scenario.set_speed))
+    out.update(safety_metrics(frame, -ran.a_min))
+    out.update(comfort_metrics(frame, profiles["iso15622"]))
+    out.update(rms_errors(frame, scenario.set_speed))
+    out["collision_s"] = collision_time(frame)
+    tor, hit = out["takeover_request_s"], out["collision_s"]
+    if scenario.beyond_authority:
+        out["safety_pass"] = tor is not None and (hit is None or tor < hit)
+    else:
+        out["safety_pass"] = hit is None
+    out["iso_pass"] = out["iso_ok"]
+    return out
+
+
+def run_suite(scenarios, profile: str = "iso15622", fuzzy: bool = True, settings=None,
+              progress=None):  # fmt: skip
+    """``(runs, rows)``: the DataFrame of every run and one dict of figures per
+    scenario. ``progress(done, total)`` is called after each batch."""
+    import pandas as pd
+
+    scenarios = list(scenarios)
+    profiles = load_profiles(settings)
+    # batches of like length: a batch runs as long as its longest scenario
+    order = sorted(range(len(scenarios)), key=lambda i: scenarios[i].duration)
+    frames, rows = {}, {}
+    for lo in range(0, len(order), BATCH):
+        batch = [scenarios[i] for i in order[lo : lo + BATCH]]
+        runs = simulate(batch, profile=profile, fuzzy=fuzzy, settings=settings)
+        for i, s in zip(order[lo : lo + BATCH], batch, strict=True):
+            frames[i] = runs[runs["scenario"] == s.name]
+            rows[i] = score(frames[i], s, profiles, profile)
+        if progress is not None:
+            progress(min(lo + BATCH, len(order)), len(order))
+    keep = range(len(scenarios))
+    return pd.concat([frames[i] for i in keep], ignore_index=True), [rows[i] for i in keep]

@@ -1,0 +1,82 @@
+"""Safety, comfort and tracking figures on signals whose answers are known by hand."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from fuzzyacc.control.saturation import load_profiles
+from fuzzyacc.metrics.comfort import comfort_metrics
+from fuzzyacc.metrics.safety import required_deceleration, safety_metrics, spells
+from fuzzyacc.metrics.tracking import rms_errors
+
+ISO = load_profiles()["iso15622"]
+T = np.arange(0, 20, 0.02)
+
+
+def test_closing_on_a_steady_vehicle_needs_the_drac():
+    v, vl, gap = np.full(T.size, 30.0), np.full(T.size, 20.0), np.full(T.size, 25.0)
+    np.testing.assert_allclose(required_deceleration(T, v, gap, vl), 100 / 50)
+
+
+def test_behind_a_braking_vehicle_the_stopping_case():
+    vl = np.maximum(20.0 - 4.0 * T, 0.0)  # brakes at 4 m/s² from 20 m/s
+    v = np.full(T.size, 20.0)
+    need = required_deceleration(T, v, np.full(T.size, 30.0), vl)
+    i = 100  # t = 2 s: lead at 12 m/s, 18 m from its stop; host must stop in 48 m
+    assert need[i] == pytest.approx(20.0**2 / (2 * (30.0 + 12.0**2 / 8)), rel=1e-6)
+    assert need[i] > (20.0 - 12.0) ** 2 / 60.0  # the larger of the two cases
+
+
+def test_no_vehicle_needs_nothing_and_contact_needs_everything():
+    nan = np.full(T.size, np.nan)
+    assert (required_deceleration(T, np.full(T.size, 20.0), nan, nan) == 0).all()
+    need = required_deceleration(T, np.full(T.size, 20.0), np.zeros(T.size), np.full(T.size, 19.0))
+    assert np.isinf(need).all()
+
+
+def test_takeover_requests_and_short_time_gaps():
+    v = np.full(T.size, 20.0)
+    gap = np.where((T >= 5) & (T < 7), 10.0, 40.0)  # 0.5 s time gap for 2 s
+    vl = np.where((T >= 12) & (T < 13), 5.0, 20.0)  # closing at 15 m/s for 1 s
+    m = safety_metrics(pd.DataFrame({"t": T, "speed": v, "gap": gap, "lead_speed": vl}), 3.5)
+    assert m["time_gap_below_s"] == pytest.approx(2.0, abs=0.021)
+    # closing at 15 m/s from 40 m needs 225/80 = 2.8; the braking lead raises it past 3.5
+    assert m["takeover_request_s"] is not None and 11.5 < m["takeover_request_s"] < 12.1
+    assert m["takeover_requests"][0] == m["takeover_request_s"]
+    assert spells([0, 1, 2, 3, 4], [1, 1, 0, 1, 0]) == [0.0, 3.0]
+
+
+def _frame(v, a_des=None):
+    return pd.DataFrame({"t": T, "speed": v, "a_des": np.zeros(T.size) if a_des is None else a_des})
+
+
+def test_iso_checks_pass_and_fail_where_they_should():
+    gentle = comfort_metrics(_frame(np.maximum(25 - 1.0 * T, 0) + 0.0), ISO)
+    assert gentle["iso_ok"] and gentle["min_decel_2s"] == pytest.approx(-1.0, abs=0.02)
+    hard = comfort_metrics(_frame(np.maximum(30 - 4.0 * T, 0)), ISO)
+    assert not hard["iso_decel_ok"] and hard["min_decel_2s"] == pytest.approx(-4.0, abs=0.01)
+    fast = comfort_metrics(_frame(10 + 2.5 * np.minimum(T, 4)), ISO)
+    assert not fast["iso_accel_ok"] and fast["iso_decel_ok"]
+    # a command ramping 0 -> 1 m/s² in 0.5 s at 25 m/s: 2 m/s³ against the 2.5 allowed
+    v = np.full(T.size, 25.0)
+    ramp = np.clip((T - 10) / 0.5, 0, 1)
+    step = comfort_metrics(_frame(v, ramp), ISO)
+    assert step["iso_jerk_ok"] and step["max_jerk_over_limit"] == pytest.approx(0.8, rel=1e-6)
+    # the same ramp at 3 m/s, where 5 m/s³ is allowed, and twice as fast at 25 m/s
+    slow = comfort_metrics(_frame(np.full(T.size, 3.0), ramp), ISO)
+    assert slow["max_jerk_over_limit"] == pytest.approx(0.4, rel=1e-6)
+    sharp = comfort_metrics(_frame(v, np.clip((T - 10) / 0.25, 0, 1)), ISO)
+    assert not sharp["iso_jerk_ok"] and not sharp["iso_ok"]
+
+
+def test_rms_errors_of_following_and_cruise():
+    gap = np.where(T < 10, 30.0 + 2.0, np.nan)  # following 2 m long, then nothing in lane
+    frame = pd.DataFrame({"gap": gap, "d_safe": np.full(T.size, 30.0),
+                          "speed": np.where(T < 10, 20.0, 25.0 + 3 / 3.6)})  # fmt: skip
+    m = rms_errors(frame, 25.0)
+    assert m["rms_spacing_error_m"] == pytest.approx(2.0)
+    assert m["rms_speed_error_kmh"] == pytest.approx(3.0)
+    none = rms_errors(frame.assign(gap=np.nan), 25.0)
+    assert none["rms_spacing_error_m"] is None

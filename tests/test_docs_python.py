@@ -1,0 +1,29 @@
+"""The Python examples of the docs run as written (a user can do all the CLI does)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+DOCS = Path(__file__).resolve().parent.parent / "docs"
+
+
+def _python_block(page: str, heading: str) -> str:
+    text = (DOCS / page).read_text()
+    section = text.split(f"## {heading}\n", 1)[1]
+    return re.search(r"```python\n(.*?)```", section, re.S).group(1)
+
+
+def test_the_suite_page_python_runs(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    namespace: dict = {}
+    exec(compile(_python_block("suite.md", "Python"), "docs/suite.md", "exec"), namespace)
+    assert (tmp_path / "approach.png").stat().st_size > 10_000
+    assert len(namespace["rows"]) == 3 and len(namespace["frame"]) > 100
+    assert "approach-slower-100-to-60 True" in capsys.readouterr().out
+
+
+def test_the_traffic_page_python_runs():
+    namespace: dict = {}
+    exec(compile(_python_block("traffic.md", "Python"), "docs/traffic.md", "exec"), namespace)
+    assert len(namespace["p"]["ours"]["l2_ratio"]) == 3
