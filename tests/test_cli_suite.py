@@ -42,7 +42,8 @@ def test_json_keys(suite):
     rows, _ = suite
     need = set(METRIC_KEYS) | {"beyond_authority", "takeover_request_s", "collision_s",
                                "time_gap_below_s", "takeover_requests", "min_decel_2s",
-                               "iso_ok", "rms_spacing_error_m", "rms_speed_error_kmh"}  # fmt: skip
+                               "iso_ok", "rms_spacing_error_m", "rms_speed_error_kmh",
+                               "settling_time_s", "overshoot"}  # fmt: skip
     for r in rows:
         assert need <= set(r), need - set(r)
 

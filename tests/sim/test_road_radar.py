@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from fuzzyacc.scenario._kernels import normal, uniform
+from fuzzyacc.scenario.library import resolve
 from fuzzyacc.scenario.scenario import OtherVehicle, Radar, Scenario
 from fuzzyacc.sim.closed_loop import simulate
 from fuzzyacc.vehicle import Vehicle, load_vehicle
@@ -99,3 +100,14 @@ def test_the_nearest_vehicle_in_lane_is_the_target():
     expected = 400.0 + 12.0 * 20.02 - after.position.iloc[0]
     assert after.gap.iloc[0] == pytest.approx(expected, abs=1e-6)
     assert run.gap.min() > 3.0  # it slows behind the slower car it found
+
+
+def test_a_revealed_vehicle_is_a_new_target_not_a_braking_lead():
+    """At the cut-out the range jumps from the lead (36 m) to a car at 50 km/h 120 m
+    ahead: closing at 8.3 m/s from 117 m needs 0.3 m/s². Taken as the lead braking
+    (its speed dropping 8 m/s in a step) it would brake hard; as a new target it eases."""
+    ((scenario, _),) = resolve("cut-out-slower")
+    run = simulate([scenario])
+    after = run[(run.t > 19.9) & (run.t < 23)]
+    assert after.lead_id.iloc[-1] == 1
+    assert after.a_des.min() > -1.0

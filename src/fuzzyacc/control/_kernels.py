@@ -82,8 +82,9 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     G_TABLE,
     G_TRACK_HOLD,
     G_FLOOR_BRAKING,
+    G_TARGET_JUMP,
     G_N,
-) = range(22)
+) = range(23)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
@@ -197,7 +198,7 @@ def _to_universe(Kc, c, k, x):
 
 
 @_inline
-def prepare(A, R, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
+def prepare(A, R, G, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     """First half of a step for row ``b``: errors, safe distance, and the fuzzy inputs
     (row ``j`` of ``xcc``, ``xfc``) on the engines' universes."""
     target = rng >= 0.0
@@ -205,7 +206,11 @@ def prepare(A, R, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     e1 = R[b, R_VSET] - v
     d_safe = safe_distance_row(R, b, v, vr, a)
     e2 = rng - d_safe if target else 0.0
-    gained = target and A[b, A_FOLLOW] < 0.5
+    # a new target: none before, or a range that jumps (another vehicle: a cut-in
+    # ahead of the target, a cut-out revealing one further on)
+    expected = A[b, A_RNG] + A[b, A_VR] * G[G_DT]
+    jumped = A[b, A_FOLLOW] > 0.5 and abs(rng - expected) > G[G_TARGET_JUMP]
+    gained = target and (A[b, A_FOLLOW] < 0.5 or jumped)
     if gained:  # a new target: the spacing error starts here, not from a jump
         A[b, A_FC_FILT] = -e2
     A[b, A_E1] = e1
@@ -362,7 +367,7 @@ def step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_tabl
     for b in range(lo, hi):
         j = b - lo
         r, rr = track(A, G, b, rng[j], rate[j])
-        prepare(A, R, Kc, b, r, rr, v[j], a[j], xcc, xfc, j)
+        prepare(A, R, G, Kc, b, r, rr, v[j], a[j], xcc, xfc, j)
     if G[G_FUZZY] > 0.5 and G[G_TABLE] > 0.5:
         for j in range(hi - lo):
             table_lookup(cc_table, Kc, CC, xcc, dkcc, j)

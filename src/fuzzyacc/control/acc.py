@@ -141,5 +141,6 @@ def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
     g[K.G_TABLE] = 1.0 if s.gain_table else 0.0
     g[K.G_TRACK_HOLD] = s.target_hold
     g[K.G_FLOOR_BRAKING] = s.floor_lead_braking
+    g[K.G_TARGET_JUMP] = s.target_jump
     profile.settings(g)
     return g

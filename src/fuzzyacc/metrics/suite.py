@@ -7,6 +7,9 @@ tracking errors (:mod:`.tracking`), and whether it passes.
   (``beyond_authority``), a takeover request raised, and before any collision.
 - ``iso_pass``: the ISO 15622 checks against the ``iso15622`` profile's limits, whatever
   profile ran.
+- ``settling_time_s``, ``overshoot``: of the gap against the safe distance (m) where
+  there is a vehicle ahead, else of the speed against the set speed (km/h)
+  (:mod:`.tracking`).
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from ..sim.closed_loop import simulate
 from .comfort import comfort_metrics
 from .run import run_metrics
 from .safety import safety_metrics
-from .tracking import rms_errors
+from .tracking import rms_errors, spacing_tracking, speed_tracking
 
 BATCH = 8  # scenarios per batch: the progress a caller sees
 
@@ -38,6 +41,12 @@ def score(frame, scenario, profiles, default_profile: str) -> dict:
     out.update(safety_metrics(frame, -ran.a_min))
     out.update(comfort_metrics(frame, profiles["iso15622"]))
     out.update(rms_errors(frame, scenario.set_speed))
+    t = frame["t"].to_numpy(dtype=float)
+    if scenario.has_lead:  # after a cut-in or from the start: the gap to the safe distance
+        settle = spacing_tracking(t, frame["gap"], frame["d_safe"])
+    else:  # a set-speed change
+        settle = speed_tracking(t, frame["speed"].to_numpy(dtype=float), scenario.set_speed)
+    out["settling_time_s"], out["overshoot"] = settle["settling_time_s"], settle["overshoot"]
     out["collision_s"] = collision_time(frame)
     tor, hit = out["takeover_request_s"], out["collision_s"]
     if scenario.beyond_authority:

@@ -81,6 +81,11 @@ floor_lead_braking: 1.5        # m/s^2
 # range extrapolated with its last range rate, before the ACC goes back to cruise, as
 # production radars track targets through short losses [est]
 target_hold: 0.5               # s
+# a range this far from where the track expects it (last range plus range rate times the
+# step) is another vehicle (a cut-in ahead of the target, a cut-out revealing one
+# further on): the ACC takes it as a new target, as when one appears, so its filters
+# and the lead's estimated acceleration start afresh rather than from a jump [est]
+target_jump: 3.0               # m
 # fuzzy evaluation in the closed loop: 0 evaluates the engines exactly (exact centroids)
 # at every step; N >= 2 interpolates their outputs bilinearly on an N x N table over the
 # input universes instead, about 3 times faster for large batches. At 241 points the
