@@ -171,3 +171,16 @@ def test_every_broken_file_gets_one_line_and_status_2(tmp_path, capsys):
             assert err.count("\n") == 1 and "Traceback" not in err, (what, err)
             assert str(f) in err or f.name in err, (what, err)
     assert not out.exists()
+
+
+def test_progress_bar_only_in_a_terminal(monkeypatch):
+    from fuzzyacc import cli
+
+    assert cli._progress("x") == (None, None)  # pytest's stderr is not a terminal
+    monkeypatch.setattr(cli.sys.stderr, "isatty", lambda: True, raising=False)
+    monkeypatch.setenv("CI", "true")
+    assert cli._progress("x") == (None, None)
+    monkeypatch.delenv("CI")
+    bar, update = cli._progress("x")
+    update(3, 10)
+    bar.stop()

@@ -188,7 +188,7 @@ def cmd_run(args) -> None:
 
     cases = resolve(args.scenario)  # every file is checked before anything is written
     settings = load_settings(args.settings)
-    profile = load_profiles(settings)[args.profile]
+    profiles = load_profiles(settings)
     runs = simulate(
         [s for s, _ in cases],
         profile=args.profile,
@@ -203,7 +203,7 @@ def cmd_run(args) -> None:
             {
                 "scenario": scenario.name,
                 "controller": args.controller,
-                "profile": args.profile,
+                "profile": scenario.profile or args.profile,
                 **got,
             }
         )
@@ -241,10 +241,9 @@ def cmd_run(args) -> None:
                 f" (the paper's Figure {ref.figure})" if ref and ref.figure else ""
             )
             frame = runs[runs["scenario"] == scenario.name]
-            _save(
-                run_figure(frame, scenario, f"{title}: {args.controller}, {args.profile}", profile),
-                out / f"{stem}.png",
-            )
+            ran = scenario.profile or args.profile
+            fig = run_figure(frame, scenario, f"{title}: {args.controller}, {ran}", profiles[ran])
+            _save(fig, out / f"{stem}.png")
         _write_atomic(out / "metrics.csv", metrics.to_csv(index=False))
         if len(table):
             _write_atomic(out / "reference.csv", table.to_csv(index=False))

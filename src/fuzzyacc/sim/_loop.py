@@ -8,10 +8,11 @@ in a platoon, another row of the same chunk (``ahead``): every radar is read fro
 state at the start of the control step, before any car moves. The radar's report goes
 through its noise, dropouts and latency (``Rd``, :func:`..scenario._kernels.sensed`;
 ``nbuf`` control steps of history); the plant runs on the road's grade at the car's
-position and the road's adhesion (``road_x, road_g, mu``). Within a chunk every control step
-evaluates the two fuzzy engines once for all its rows, then steps the lower controller
-and the plant over the control step's substeps, row by row. The controller and plant
-code is that of :mod:`fuzzyacc.control._kernels` and :mod:`fuzzyacc.vehicle`.
+position (read once per control step) and the road's adhesion (``road_x, road_g,
+mu``). Within a chunk every control step evaluates the two fuzzy engines once for all
+its rows, then steps the lower controller and the plant over the control step's
+substeps, row by row. The controller and plant code is that of
+:mod:`fuzzyacc.control._kernels` and :mod:`fuzzyacc.vehicle`.
 """
 
 from __future__ import annotations
@@ -144,10 +145,13 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax
                     row[11] = A[b, C.A_HOLD]
                     row[12] = S[b, P.S_X]
                     row[13] = lead_id[j]
+                # the grade where the car is, held over the control step (it moves at
+                # most a metre; grades change over tens of metres)
+                grade, road_knot[j] = grade_at(road_x, road_g, b, S[b, P.S_X], road_knot[j])
+                adhesion = mu[b]
                 for _ in range(sub):
                     th, pc = L.lower_step(b, a_des[j], Cl, S, I, dt, lv, pv, maps, coast)
-                    grade, road_knot[j] = grade_at(road_x, road_g, b, S[b, P.S_X], road_knot[j])
-                    P.plant_step(b, S, I, Q, O, th, pc, grade, mu[b], dt, pv, maps)
+                    P.plant_step(b, S, I, Q, O, th, pc, grade, adhesion, dt, pv, maps)
 
 
 closed_loop_serial = nb.njit(cache=True, nogil=True, error_model="numpy")(_closed_loop)
