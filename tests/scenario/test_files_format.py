@@ -142,3 +142,11 @@ def test_every_bundled_file_validates_against_the_published_schema():
     validator.validate(
         {"duration_s": {"min": 5, "max": 9}, "host": {"speed_kmh": 1, "set_speed_kmh": 2}}
     )
+
+
+def test_host_vehicle_by_name_or_file(tmp_path):
+    s = _load(tmp_path, "duration_s: 5\nhost: {speed_kmh: 50, set_speed_kmh: 50, "
+              "vehicle: c-class-hatchback}\n")  # fmt: skip
+    assert s.vehicle == "c-class-hatchback"
+    with pytest.raises(FormatError, match=r"s.yaml: host.vehicle: .*no such vehicle"):
+        _load(tmp_path, "duration_s: 5\nhost: {speed_kmh: 50, set_speed_kmh: 50, vehicle: bus}\n")

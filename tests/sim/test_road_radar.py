@@ -111,3 +111,19 @@ def test_a_revealed_vehicle_is_a_new_target_not_a_braking_lead():
     after = run[(run.t > 19.9) & (run.t < 23)]
     assert after.lead_id.iloc[-1] == 1
     assert after.a_des.min() > -1.0
+
+
+def test_scenarios_with_their_own_vehicle_profile_and_rate_run_in_their_own_batches():
+    base = _follow(duration=20.0)
+    own = [
+        dataclasses.replace(base, name="vehicle", vehicle="c-class-hatchback"),
+        dataclasses.replace(base, name="profile", profile="iso15622"),
+        dataclasses.replace(base, name="rate", control_dt=0.04),
+    ]
+    runs = simulate([base, *own])
+    assert list(runs.scenario.unique()) == ["f", "vehicle", "profile", "rate"]
+    f, vehicle, profile, rate = (runs[runs.scenario == n] for n in runs.scenario.unique())
+    np.testing.assert_array_equal(f.speed.to_numpy(), vehicle.speed.to_numpy())  # same car
+    iso = simulate([base], profile="iso15622")
+    np.testing.assert_array_equal(profile.speed.to_numpy(), iso.speed.to_numpy())
+    assert np.diff(rate.t.to_numpy())[0] == pytest.approx(0.04) and len(rate) == len(f) // 2

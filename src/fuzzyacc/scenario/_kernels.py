@@ -15,16 +15,25 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 
 @_inline
+def knot_at(xs, b, x, k):
+    """Index of row ``b``'s last knot at or before ``x`` (0 before the first), searched
+    from ``k`` (the answer of the step before: along a run ``x`` only grows)."""
+    last = xs.shape[1] - 1
+    if k < 0 or xs[b, min(k, last)] > x:
+        k = 0
+    while k < last and xs[b, k + 1] <= x:
+        k += 1
+    return k
+
+
+@_inline
 def lead_state(times, speeds, travelled, b, t, k):
     """Distance travelled since t = 0 (m) and speed (m/s) of row ``b``'s lead at ``t``,
     exact for its piecewise-linear profile (held after the last knot), and the index of
     the last knot at or before ``t``. ``k`` is where to start looking (times only grow
     in a run)."""
+    k = knot_at(times, b, t, k)
     last = times.shape[1] - 1
-    if k < 0 or times[b, min(k, last)] > t:
-        k = 0
-    while k < last and times[b, k + 1] <= t:
-        k += 1
     nxt = min(k + 1, last)
     span = times[b, nxt] - times[b, k]
     slope = (speeds[b, nxt] - speeds[b, k]) / span if span > 0.0 else 0.0
@@ -107,11 +116,8 @@ def sensed(rng, rate, Rd, b, step):
 def grade_at(xs, gs, b, x, k):
     """Grade (rise over run) of row ``b``'s road at distance ``x`` (m), piecewise linear
     between knots ``xs`` (held beyond them), and the knot index to start from next."""
+    k = knot_at(xs, b, x, k)
     last = xs.shape[1] - 1
-    if k < 0 or xs[b, min(k, last)] > x:
-        k = 0
-    while k < last and xs[b, k + 1] <= x:
-        k += 1
     if x <= xs[b, 0]:
         return gs[b, 0], k
     if k >= last:

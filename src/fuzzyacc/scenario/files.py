@@ -26,6 +26,7 @@ keys are errors; errors name the file and the field's path.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import zlib
@@ -277,7 +278,9 @@ def draw(data, where, seed: int | None = None):
     """The file's mapping with its ranges drawn (each from its own stream of the run's
     seed, keyed by the field's path: adding a range elsewhere changes no other draw).
     Both ends of every range are validated first, so an error names the field."""
-    if not isinstance(data, dict):
+    found = []
+    _resolve(data, lambda p, lo, hi: found.append(p) or lo)
+    if not isinstance(data, dict) or not found:
         return data
     _ranges_checked(data, where)
     for end in ("min", "max"):  # intervals: if both ends are valid, so is every draw
@@ -356,6 +359,14 @@ def _grade(road: Road):
     return [0.0], [(road.grade_pct or 0.0) / 100.0]
 
 
+@functools.cache
+def _vehicle(spec: str):
+    """The host's vehicle file, read and validated once per run of the program."""
+    from ..vehicle.params import load_vehicle
+
+    return load_vehicle(spec)
+
+
 def parse_scenario(data, where, default_name: str, base: Path | None = None,
                    seed: int | None = None):  # fmt: skip
     """A validated :class:`Scenario` (SI) and its reference figures, from a mapping;
@@ -374,8 +385,13 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
         times, speeds = _behaviour(v, spec.duration_s, base, where, at)
         others.append(OtherVehicle(times, speeds, gap0, t_in, t_out, v.name or at))
     vehicle = spec.host.vehicle
-    if vehicle is not None and base is not None and (base / vehicle).exists():
-        vehicle = str(base / vehicle)
+    if vehicle is not None:
+        if base is not None and (base / vehicle).exists():
+            vehicle = str(base / vehicle)
+        try:
+            _vehicle(vehicle)
+        except FormatError as err:
+            raise FormatError(where, None, f"host.vehicle: {err}") from None
     grade_x, grade = _grade(spec.road)
     r = spec.radar
     scenario = Scenario(

@@ -44,17 +44,22 @@ def _default_car() -> Vehicle:
     return Vehicle()
 
 
+def _held(rows) -> np.ndarray:
+    """Knot lists of unequal length as one array, each row padded by holding its last
+    knot (a profile held after its end)."""
+    k = max(len(r) for r in rows)
+    return np.array([list(r) + [r[-1]] * (k - len(r)) for r in rows], dtype=float)
+
+
 def lead_of(scenarios, d_start) -> Lead:
     """The batch's vehicles, flattened (scenario by scenario, :meth:`Scenario.vehicles`);
     a ``gap0 < 0`` is the safe distance of its host at the start (``d_start``)."""
     cars = [(b, o) for b, s in enumerate(scenarios) for o in s.vehicles()]
-    k = max(len(o.times) for _, o in cars)
-    pad = lambda xs: list(xs) + [xs[-1]] * (k - len(xs))  # noqa: E731
     gap0 = np.array([o.gap0 for _, o in cars], dtype=float)
     host = np.array([b for b, _ in cars])
     return Lead(
-        np.array([pad(o.times) for _, o in cars], dtype=float),
-        np.array([pad(o.speeds) for _, o in cars], dtype=float),
+        _held([o.times for _, o in cars]),
+        _held([o.speeds for _, o in cars]),
         np.where(gap0 < 0, np.asarray(d_start)[host], gap0),
         np.array([o.t_in for _, o in cars], dtype=float),
         np.array([o.t_out for _, o in cars], dtype=float),
@@ -67,10 +72,8 @@ def _first(scenarios) -> np.ndarray:
 
 
 def _road(scenarios):
-    k = max(len(s.road_x) for s in scenarios)
-    pad = lambda xs: list(xs) + [xs[-1]] * (k - len(xs))  # noqa: E731
-    xs = np.array([pad(s.road_x) for s in scenarios], dtype=float)
-    grade = np.array([pad(s.road_grade) for s in scenarios], dtype=float)
+    xs = _held([s.road_x for s in scenarios])
+    grade = _held([s.road_grade for s in scenarios])
     return xs, grade, np.array([s.adhesion for s in scenarios], dtype=float)
 
 
