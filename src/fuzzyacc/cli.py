@@ -158,6 +158,12 @@ def _fmt(value) -> str:
     return str(value)
 
 
+def _text_table(frame) -> str:
+    """A DataFrame as the terminal shows it: every cell through :func:`_fmt` (None and
+    NaN as '-')."""
+    return frame.astype(object).map(_fmt).to_string(index=False)
+
+
 def _markdown(frame) -> str:
     head = "| " + " | ".join(frame.columns) + " |"
     rule = "|" + "|".join("---" for _ in frame.columns) + "|"
@@ -221,14 +227,14 @@ def cmd_run(args) -> None:
         "collision",
     ]
     print(f"controller {args.controller}, saturation profile {args.profile}")
-    print(metrics[shown].to_string(index=False, formatters={c: _fmt for c in shown}))
+    print(_text_table(metrics[shown]))
     table = reference_table(runs, cases, computed)
     if len(table):
         print(
             f"\npublished figures beside ours ({table.within.sum()} of {len(table)} within "
             "1.5 km/h for speeds, 15 % otherwise):"
         )
-        print(table.to_string(index=False, formatters={c: _fmt for c in table.columns}))
+        print(_text_table(table))
     if args.json:
         _write_atomic(Path(args.json), _json_lines(rows))
         print(f"\nwrote {args.json}")
@@ -359,7 +365,7 @@ def cmd_suite(args) -> None:
         r["controller"] = args.controller
     table = pd.DataFrame(rows)
     print(f"controller {args.controller}, default profile {args.profile}")
-    print(table[list(SUITE_SHOWN)].astype(object).map(_fmt).to_string(index=False))
+    print(_text_table(table[list(SUITE_SHOWN)]))
     safe, iso = int(table.safety_pass.sum()), int(table.iso_pass.sum())
     print(f"\n{safe} of {len(rows)} pass the safety check, {iso} of {len(rows)} the ISO checks")
     if args.json:
