@@ -9,7 +9,7 @@ import numpy as np
 
 from ..scenario.recorded import replay_scenario
 from ..sim.closed_loop import simulate
-from ..sim.platoon import simulate_platoon
+from ..sim.platoon import simulate_platoons, trace_starts
 from .run import run_metrics
 from .string import string_metrics
 
@@ -65,8 +65,8 @@ def platoon(
     ``frame`` (our rows), ``ours`` and ``recorded`` (:func:`.string.string_metrics`; the
     recorded one over its first ``cars`` followers, None with fewer than two), and
     per-car ``ours_runs`` / ``recorded_runs`` (:func:`.run.run_metrics`)."""
-    frame = simulate_platoon(trace, cars, set_speed, policy, **options)
     scenario = replay_scenario(trace, set_speed, policy)
+    frame = simulate_platoons([scenario], [trace_starts(trace, cars)], **options)
     ours = string_metrics(*our_string(frame, cars))
     n = min(cars, trace.followers)
     recorded = string_metrics(trace.t, trace.speeds[: n + 1], trace.gaps[:n]) if n >= 2 else None

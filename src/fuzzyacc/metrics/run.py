@@ -34,7 +34,7 @@ ACCEL_WINDOW = 0.5  # s
 MOVING = 1.0  # m/s
 TARGET_BAND_KMH = 1.0
 
-__all__ = ["METRIC_KEYS", "first_within", "run_metrics", "smoothed_acceleration"]
+__all__ = ["METRIC_KEYS", "first_within", "run_metrics", "smoothed_acceleration", "time_gap"]
 
 
 def smoothed_acceleration(t, speed, window: float = ACCEL_WINDOW) -> np.ndarray:
@@ -61,6 +61,15 @@ def first_within(t, speed, target, band_kmh: float = TARGET_BAND_KMH):
     return float(np.asarray(t)[hit[0]]) if hit.size else None
 
 
+def time_gap(speed, gap) -> np.ndarray:
+    """Gap / speed (s) where a vehicle is in lane and the host moves faster than
+    ``MOVING``; NaN elsewhere."""
+    v = np.asarray(speed, dtype=float)
+    gap = np.asarray(gap, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.isfinite(gap) & (v > MOVING), gap / v, np.nan)
+
+
 def run_metrics(frame, set_speed: float) -> dict:
     """The metrics of one scenario's rows (columns of :func:`fuzzyacc.sim.simulate`),
     ``set_speed`` in m/s; values JSON-ready (None for undefined)."""
@@ -71,10 +80,9 @@ def run_metrics(frame, set_speed: float) -> dict:
     a = smoothed_acceleration(t, v)
     jerk = np.gradient(a, t) if t.size > 1 else np.zeros_like(a)
     present = np.isfinite(gap)
-    moving = present & (v > MOVING)
     closing = present & (v - lead_v > 1e-6) & (gap > 0)
+    gaps_s = time_gap(v, gap)
     with np.errstate(divide="ignore", invalid="ignore"):
-        time_gap = np.where(moving, gap / v, np.inf)
         ttc = np.where(closing, gap / (v - lead_v), np.inf)
     slowest = int(np.argmin(v))
     back = first_within(t[slowest:], v[slowest:], set_speed)
@@ -90,7 +98,7 @@ def run_metrics(frame, set_speed: float) -> dict:
         "rms_jerk": float(np.sqrt(np.mean(jerk**2))),
         "min_gap_m": _none_if_nan(gap[present].min()) if present.any() else None,
         "final_gap_m": _none_if_nan(gap[present][-1]) if present.any() else None,
-        "min_time_gap_s": _none_if_nan(time_gap.min()),
+        "min_time_gap_s": float(np.nanmin(gaps_s)) if np.isfinite(gaps_s).any() else None,
         "min_ttc_s": _none_if_nan(ttc.min()),
         "collision": bool(present.any() and gap[present].min() <= 0.0),
         "time_of_min_speed_s": float(t[slowest]),

@@ -22,7 +22,7 @@ import itertools
 
 import numpy as np
 
-from .run import MOVING, smoothed_acceleration
+from .run import smoothed_acceleration, time_gap
 
 SHORT_TIME_GAP = 0.8  # s
 
@@ -49,7 +49,6 @@ def required_deceleration(t, speed, gap, lead_speed, lead_id=None) -> np.ndarray
     present = np.isfinite(gap) & np.isfinite(vl)
     ids = np.zeros(v.size, dtype=int) if lead_id is None else np.asarray(lead_id, dtype=int)
     braking = _lead_braking(t, np.where(present, vl, 0.0), present, ids)
-    out = np.zeros_like(v)
     with np.errstate(divide="ignore", invalid="ignore"):
         closing = np.where(present & (v > vl), (v - vl) ** 2 / (2 * gap), 0.0)
         stop_dist = np.where(braking > 0, vl**2 / (2 * braking), np.inf)
@@ -75,9 +74,7 @@ def safety_metrics(frame, decel_limit: float) -> dict:
     ids = frame["lead_id"].to_numpy() if "lead_id" in frame else None
     need = required_deceleration(t, v, gap, frame["lead_speed"].to_numpy(dtype=float), ids)
     dt = float(t[1] - t[0]) if t.size > 1 else 0.0
-    moving = np.isfinite(gap) & (v > MOVING)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        short = moving & (gap / v < SHORT_TIME_GAP)
+    short = time_gap(v, gap) < SHORT_TIME_GAP  # NaN (none, or standing) is not short
     over = need > decel_limit
     starts = spells(t, over)
     return {

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..metrics.run import MOVING, smoothed_acceleration
+from ..metrics.run import smoothed_acceleration, time_gap
 from ..metrics.string import damps
 from ..units import ms_to_kmh
 from . import html
@@ -26,11 +26,6 @@ METRICS_SHOWN = (
 )
 
 
-def _time_gap(speed, gap):
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(speed > MOVING, gap / speed, np.nan)
-
-
 def replay_figure(result, title: str) -> Figure:
     """Speed, gap, time gap and acceleration: ours over the recorded follower."""
     tr, frame = result.trace, result.frame
@@ -46,7 +41,7 @@ def replay_figure(result, title: str) -> Figure:
         axes[0].plot(tr.t, ms_to_kmh(tr.speeds[1]), lw=0.9, label="recorded follower")
         axes[1].plot(tr.t, tr.gaps[0], lw=0.9, color="C1", label="recorded follower")
         axes[2].plot(
-            tr.t, _time_gap(tr.speeds[1], tr.gaps[0]), lw=0.9, color="C1", label="recorded follower"
+            tr.t, time_gap(tr.speeds[1], tr.gaps[0]), lw=0.9, color="C1", label="recorded follower"
         )
         axes[3].plot(
             tr.t,
@@ -57,7 +52,7 @@ def replay_figure(result, title: str) -> Figure:
         )
     axes[1].plot(t, gap, color="C0", label="ours")
     axes[1].plot(t, frame["d_safe"], "--", color="C0", lw=0.8, label="our safe distance")
-    axes[2].plot(t, _time_gap(v, gap), color="C0", label="ours")
+    axes[2].plot(t, time_gap(v, gap), color="C0", label="ours")
     axes[3].plot(t, smoothed_acceleration(t, v), color="C0", label="ours")
     labels = ("speed (km/h)", "gap (m)", "time gap (s)", "acceleration (m/s², 0.5 s mean)")
     for ax, label in zip(axes, labels, strict=True):
