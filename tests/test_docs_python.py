@@ -27,3 +27,10 @@ def test_the_traffic_page_python_runs():
     namespace: dict = {}
     exec(compile(_python_block("traffic.md", "Python"), "docs/traffic.md", "exec"), namespace)
     assert len(namespace["p"]["ours"]["l2_ratio"]) == 3
+
+
+def test_the_peers_page_python_runs(capsys):
+    namespace: dict = {}
+    exec(compile(_python_block("peers.md", "Python"), "docs/peers.md", "exec"), namespace)
+    assert len(namespace["table"]) == 4 * 3
+    assert "step_cost_us" in capsys.readouterr().out

@@ -381,6 +381,53 @@ def cmd_suite(args) -> None:
         print(f"wrote {args.report}")
 
 
+def _controller_list(text: str) -> list[str]:
+    from .control.registry import CONTROLLERS
+
+    names = [c.strip() for c in text.split(",") if c.strip()]
+    for c in names:
+        if c not in CONTROLLERS:
+            raise UserError(f"--controllers: unknown controller {c!r}; "
+                            f"known: {', '.join(CONTROLLERS)}")  # fmt: skip
+    if not names or len(set(names)) != len(names):
+        raise UserError(f"--controllers: a comma-separated list of distinct names, got {text!r}")
+    return names
+
+
+def cmd_compare(args) -> None:
+    from .metrics.controllers import compare_controllers, totals
+    from .scenario.library import resolve
+
+    controllers = _controller_list(args.controllers)
+    if args.seed is not None and args.seed < 0:
+        raise UserError(f"--seed: must be >= 0, got {args.seed}")
+    cases = resolve(args.suite, seed=args.seed)  # every file is checked first
+    scenarios = [s for s, _ in cases]
+    bar, progress = _progress(f"compare on {args.suite}")
+    try:
+        runs, table = compare_controllers(scenarios, controllers, args.profile,
+                                          progress=progress)  # fmt: skip
+    finally:
+        if bar is not None:
+            bar.stop()
+    summary = totals(table)
+    print(f"suite {args.suite}: {len(scenarios)} scenarios, default profile {args.profile}")
+    print(_text_table(summary))
+    if args.json:
+        _write_atomic(Path(args.json), _json_lines(table.to_dict("records")))
+        print(f"wrote {args.json}")
+    if args.report:
+        from .report.compare import compare_report
+
+        heading = (f"suite {args.suite}: {len(scenarios)} scenarios, controllers "
+                   f"{', '.join(controllers)}, default profile {args.profile}; the same car, "
+                   "lower controller and plant for all")  # fmt: skip
+        page = compare_report(f"fuzzyacc compare on {args.suite}", heading, scenarios, runs,
+                              table)  # fmt: skip
+        _write_atomic(Path(args.report), page)
+        print(f"wrote {args.report}")
+
+
 FREQUENCIES_HZ = (0.01, 0.02, 0.04, 0.07, 0.1, 0.2, 0.4)
 
 
@@ -527,6 +574,27 @@ def parser() -> argparse.ArgumentParser:
     _controller_arguments(su, profile="iso15622")
     su.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
     su.set_defaults(func=cmd_suite)
+    cp = sub.add_parser("compare", help="controllers side by side on a suite: tables, report")
+    cp.add_argument(
+        "--suite",
+        default="standard",
+        help="suite name (default: standard), group (paper) or folder of files",
+    )
+    cp.add_argument(
+        "--controllers",
+        default="fuzzy-pid,pid,sumo-acc,mpc,idm",
+        help="comma-separated (default: fuzzy-pid,pid,sumo-acc,mpc,idm)",
+    )
+    cp.add_argument("--json", help="write JSON Lines, one object per scenario and controller")
+    cp.add_argument("--report", help="write an HTML report (self-contained)")
+    cp.add_argument(
+        "--profile",
+        default="iso15622",
+        choices=("paper", "iso15622"),
+        help="saturation profile (default: iso15622; a scenario's own comes first)",
+    )
+    cp.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
+    cp.set_defaults(func=cmd_compare)
     rp = sub.add_parser("replay", help="our ACC behind a recorded leader, beside the recorded car")
     rp.add_argument("trace", help="trace file (pair, raw OpenACC, csv), folder, or bundled "
                     "name (openacc, platoon7, platoon7_f2_Tesla_Model3, ...)")  # fmt: skip

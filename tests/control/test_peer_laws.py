@@ -42,3 +42,12 @@ def test_idm_free_road_equilibrium_and_standstill():
     assert idm.step(0.8 * p["standstill_gap"], 0.0, 0.0)[0] < 0
     # closing at 10 m/s from 30 m at 20 m/s brakes harder than comfortable
     assert idm.step(30.0, -10.0, 20.0)[0] < -p["comfort_decel"]
+
+
+def test_sumo_dynamic_margin():
+    """SUMO's d0: 2 m up to 75/7 m/s, falling to none at 15 m/s."""
+    acc = SumoACC([30.0, 30.0])
+    np.testing.assert_allclose(acc.margin([0.0, 5.0, 10.0, 12.0, 15.0, 30.0]),
+                               [2.0, 2.0, 2.0, 75 / 12 - 5, 0.0, 0.0])  # fmt: skip
+    out = acc.step([11.0, 13.0], 0.0, 10.0)  # e = gap - 10 - 2: too close, closing
+    np.testing.assert_allclose(out, [0.8 * -1.0, 0.04 * 1.0])

@@ -108,10 +108,7 @@ class ACC:
         """Desired acceleration (m/s²) from the radar (m, m/s; range -1: no target) and
         the host's speed (m/s) and acceleration (m/s²)."""
         b = self.A.shape[0]
-        rng, rate, v, a = (
-            np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (b,)))
-            for x in (radar_range, range_rate, speed, acceleration)
-        )
+        rng, rate, v, a = (_row(x, b) for x in (radar_range, range_rate, speed, acceleration))
         out = np.empty(b)
         K.step_rows(
             self.A, self.R, self.G, self.Kc, *self.plans, 0, b, rng, rate, v, a, *self._scratch, out
@@ -120,6 +117,14 @@ class ACC:
 
 
 _NO_TABLE = np.zeros((2, 2, 3))
+
+
+def _row(x, b: int) -> np.ndarray:
+    """``x`` as a contiguous float array (b,), broadcast if need be; an array that
+    already is one passes as it is (a loop stepping the ACC pays no copy)."""
+    if type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (b,) and x.flags.c_contiguous:
+        return x
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (b,)))
 
 
 def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:

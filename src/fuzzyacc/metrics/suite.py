@@ -23,7 +23,8 @@ from .run import run_metrics
 from .safety import safety_metrics
 from .tracking import rms_errors, spacing_tracking, speed_tracking
 
-BATCH = 8  # scenarios per batch: the progress a caller sees
+BATCH = 8  # scenarios per batch at most: the progress a caller sees
+LONGER = 2.0  # a batch's longest scenario at most this many times its shortest
 
 
 def collision_time(frame) -> float | None:
@@ -57,10 +58,25 @@ def score(frame, scenario, profiles, default_profile: str) -> dict:
     return out
 
 
+def _batches(durations):
+    """Index lists of batches over ``durations`` (sorted): at most ``BATCH`` each, and a
+    new one where a duration is over ``LONGER`` times its batch's first, so that no
+    scenario runs long past its end beside a longer one."""
+    out: list[list[int]] = []
+    for k, d in enumerate(durations):
+        if not out or len(out[-1]) == BATCH or d > LONGER * durations[out[-1][0]]:
+            out.append([])
+        out[-1].append(k)
+    return out
+
+
 def run_suite(scenarios, profile: str = "iso15622", fuzzy: bool = True, settings=None,
-              progress=None):  # fmt: skip
+              progress=None, controller: str | None = None):  # fmt: skip
     """``(runs, rows)``: the DataFrame of every run and one dict of figures per
-    scenario. ``progress(done, total)`` is called after each batch."""
+    scenario. ``progress(done, total)`` is called after each batch. ``controller``
+    (a name of :data:`fuzzyacc.control.registry.CONTROLLERS`) runs that one, timed: each
+    row then has ``controller`` and ``step_cost_us`` (its batch's mean per car and
+    control step, µs)."""
     import pandas as pd
 
     scenarios = list(scenarios)
@@ -68,13 +84,18 @@ def run_suite(scenarios, profile: str = "iso15622", fuzzy: bool = True, settings
     # batches of like length: a batch runs as long as its longest scenario
     order = sorted(range(len(scenarios)), key=lambda i: scenarios[i].duration)
     frames, rows = {}, {}
-    for lo in range(0, len(order), BATCH):
-        batch = [scenarios[i] for i in order[lo : lo + BATCH]]
-        runs = simulate(batch, profile=profile, fuzzy=fuzzy, settings=settings)
-        for i, s in zip(order[lo : lo + BATCH], batch, strict=True):
+    for rows_of_batch in _batches([scenarios[i].duration for i in order]):
+        picked = [order[k] for k in rows_of_batch]
+        batch = [scenarios[i] for i in picked]
+        runs = simulate(batch, profile=profile, fuzzy=fuzzy, settings=settings,
+                        controller=controller)  # fmt: skip
+        for i, s in zip(picked, batch, strict=True):
             frames[i] = runs[runs["scenario"] == s.name]
             rows[i] = score(frames[i], s, profiles, profile)
+            if controller is not None:
+                rows[i] = {"scenario": s.name, "controller": controller,
+                           **rows[i], "step_cost_us": runs.attrs["step_cost_us"]}  # fmt: skip
         if progress is not None:
-            progress(min(lo + BATCH, len(order)), len(order))
+            progress(rows_of_batch[-1] + 1, len(order))
     keep = range(len(scenarios))
     return pd.concat([frames[i] for i in keep], ignore_index=True), [rows[i] for i in keep]

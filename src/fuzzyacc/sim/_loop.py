@@ -36,6 +36,9 @@ from ..scenario._kernels import (
 from ..vehicle import _lower as L
 from ..vehicle import _plant as P
 
+_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
+_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+
 # recorded channels, in order
 CHANNELS = (
     "speed",
@@ -54,6 +57,111 @@ CHANNELS = (
     "lead_id",
 )
 N_CH = len(CHANNELS)
+# what the sensing half leaves per row of a chunk (``W``): the radar's report, the
+# host's own sensors, the truth for the record; one row per quantity
+W_RNG, W_RATE, W_V, W_A, W_GAP, W_VLEAD, W_LEAD_ID, W_ROW_OFFSET, W_ROAD_KNOT, W_N = range(10)
+# the upper controller's status for the record (``U``)
+U_DSAFE, U_FOLLOW, U_HOLD, U_N = range(4)
+
+
+def sense_scratch(rows: int, vehicles: int, nbuf: int):
+    """State the sensing half carries from step to step, for ``rows`` rows and their
+    ``vehicles``: ``W`` (W_N, rows), vehicle knots, offsets and entry flags, and the
+    radar's latency buffers."""
+    return (
+        np.zeros((W_N, rows)),
+        np.zeros(vehicles, dtype=np.int64),
+        np.zeros(vehicles),
+        np.zeros(vehicles, dtype=np.bool_),
+        np.full((rows, nbuf), NO_TARGET),
+        np.zeros((rows, nbuf)),
+    )
+
+
+@_inline
+def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd,
+           W, knot, offset, appeared, buf_r, buf_v):  # fmt: skip
+    """Step ``i`` at time ``t``: the vehicle ahead of rows ``lo:hi`` and what their
+    radars report of it (columns of ``W`` from 0, vehicles of ``knot``.. from
+    ``first[lo]``), read from the state at the start of the step."""
+    vlo = first[lo]
+    nbuf = buf_r.shape[1]
+    for b in range(lo, hi):
+        j = b - lo
+        x = S[b, P.S_X]
+        W[W_LEAD_ID, j] = -1.0
+        gap = math.inf
+        v_lead = math.nan
+        if ahead[b] < 0:  # the nearest vehicle in lane
+            for q in range(first[b], first[b + 1]):
+                k = q - vlo
+                dist, vl, knot[k] = lead_state(veh_t, veh_v, veh_d, q, t, knot[k])
+                if veh_in[q] <= t < veh_out[q]:
+                    if not appeared[k]:  # placed gap0 ahead as it enters the lane
+                        offset[k] = x + veh_gap0[q] - dist
+                        appeared[k] = True
+                    if dist + offset[k] - x < gap:
+                        gap = dist + offset[k] - x
+                        v_lead = vl
+                        W[W_LEAD_ID, j] = q - first[b]
+        else:  # a platoon: the car ahead is row ahead[b], as it was at step start
+            if i == 0:
+                W[W_ROW_OFFSET, j] = x + veh_gap0[first[b]] - S[ahead[b], P.S_X]
+            gap = S[ahead[b], P.S_X] + W[W_ROW_OFFSET, j] - x
+            v_lead = S[ahead[b], P.S_V]
+            W[W_LEAD_ID, j] = 0.0
+        present = gap < math.inf
+        if not present:
+            gap = math.nan
+            v_lead = math.nan
+        v = S[b, P.S_V]
+        W[W_GAP, j] = gap
+        W[W_VLEAD, j] = v_lead
+        W[W_V, j] = v
+        W[W_A, j] = S[b, P.S_A]
+        r, rr = radar_row(gap, v_lead - v, present, Rd[b, RD_RANGE])
+        r, rr = sensed(r, rr, Rd, b, i)
+        slot = i % nbuf
+        buf_r[j, slot] = r
+        buf_v[j, slot] = rr
+        seen = max(i - int(Rd[b, RD_LATENCY]), 0) % nbuf  # what it reported then
+        W[W_RNG, j] = buf_r[j, seen]
+        W[W_RATE, j] = buf_v[j, seen]
+
+
+@_inline
+def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv, maps,
+         coast, every, rec):  # fmt: skip
+    """Record step ``i`` of rows ``lo:hi`` (every ``every`` steps), then run their lower
+    controllers and plants over the step's ``sub`` plant steps on ``a_des``."""
+    record = i % every == 0
+    for b in range(lo, hi):
+        j = b - lo
+        if record:
+            row = rec[b, i // every]
+            row[0] = W[W_V, j]
+            row[1] = W[W_A, j]
+            row[2] = a_des[j]
+            row[3] = W[W_GAP, j]
+            row[4] = U[U_DSAFE, j]
+            row[5] = W[W_VLEAD, j]
+            row[6] = W[W_RNG, j]
+            row[7] = I[b, P.I_GEAR]
+            row[8] = S[b, P.S_TH]
+            row[9] = S[b, P.S_P]
+            row[10] = U[U_FOLLOW, j]
+            row[11] = U[U_HOLD, j]
+            row[12] = S[b, P.S_X]
+            row[13] = W[W_LEAD_ID, j]
+        # the grade where the car is, held over the control step (it moves at most a
+        # metre; grades change over tens of metres)
+        knot = int(W[W_ROAD_KNOT, j])
+        grade, knot = grade_at(road_x, road_g, b, S[b, P.S_X], knot)
+        W[W_ROAD_KNOT, j] = knot
+        adhesion = mu[b]
+        for _ in range(sub):
+            th, pc = L.lower_step(b, a_des[j], Cl, S, I, dt, lv, pv, maps, coast)
+            P.plant_step(b, S, I, Q, O, th, pc, grade, adhesion, dt, pv, maps)
 
 
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table,
@@ -64,97 +172,52 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax
         lo = bounds[ch]
         hi = bounds[ch + 1]
         m = hi - lo
-        vlo = first[lo]
-        nv = first[hi] - vlo
+        nv = first[hi] - first[lo]
         xcc = np.zeros((m, 2))
         xfc = np.zeros((m, 2))
         dkcc = np.zeros((m, 3))
         dkfc = np.zeros((m, 3))
-        rng = np.empty(m)
-        rate = np.empty(m)
-        v = np.empty(m)
-        a = np.empty(m)
-        gap = np.empty(m)
-        v_lead = np.empty(m)
         a_des = np.empty(m)
-        lead_id = np.empty(m)
+        W = np.zeros((W_N, m))
+        U = np.zeros((U_N, m))
         knot = np.zeros(nv, dtype=np.int64)
         offset = np.zeros(nv)
         appeared = np.zeros(nv, dtype=np.bool_)
-        row_offset = np.zeros(m)
-        road_knot = np.zeros(m, dtype=np.int64)
         buf_r = np.full((m, nbuf), NO_TARGET)
         buf_v = np.zeros((m, nbuf))
         for i in range(n_steps):
-            t = i * control_dt
-            for b in range(lo, hi):
-                j = b - lo
-                x = S[b, P.S_X]
-                lead_id[j] = -1.0
-                if ahead[b] < 0:  # the nearest vehicle in lane
-                    gap[j] = math.inf
-                    for q in range(first[b], first[b + 1]):
-                        k = q - vlo
-                        dist, vl, knot[k] = lead_state(veh_t, veh_v, veh_d, q, t, knot[k])
-                        if veh_in[q] <= t < veh_out[q]:
-                            if not appeared[k]:  # placed gap0 ahead as it enters the lane
-                                offset[k] = x + veh_gap0[q] - dist
-                                appeared[k] = True
-                            if dist + offset[k] - x < gap[j]:
-                                gap[j] = dist + offset[k] - x
-                                v_lead[j] = vl
-                                lead_id[j] = q - first[b]
-                else:  # a platoon: the car ahead is row ahead[b], as it was at step start
-                    if i == 0:
-                        row_offset[j] = x + veh_gap0[first[b]] - S[ahead[b], P.S_X]
-                    gap[j] = S[ahead[b], P.S_X] + row_offset[j] - x
-                    v_lead[j] = S[ahead[b], P.S_V]
-                    lead_id[j] = 0.0
-                present = gap[j] < math.inf
-                if not present:
-                    gap[j] = math.nan
-                    v_lead[j] = math.nan
-                v[j] = S[b, P.S_V]
-                a[j] = S[b, P.S_A]
-                r, rr = radar_row(gap[j], v_lead[j] - v[j], present, Rd[b, RD_RANGE])
-                r, rr = sensed(r, rr, Rd, b, i)
-                slot = i % nbuf
-                buf_r[j, slot] = r
-                buf_v[j, slot] = rr
-                seen = max(i - int(Rd[b, RD_LATENCY]), 0) % nbuf  # what it reported then
-                rng[j] = buf_r[j, seen]
-                rate[j] = buf_v[j, seen]
+            _sense(i, i * control_dt, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in,
+                   veh_out, first, ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
             C.step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_table, lo,
-                        hi, rng, rate, v, a, xcc, xfc, dkcc, dkfc, a_des)  # fmt: skip
-            record = i % every == 0
+                        hi, W[W_RNG], W[W_RATE], W[W_V], W[W_A], xcc, xfc, dkcc,
+                        dkfc, a_des)  # fmt: skip
             for b in range(lo, hi):
-                j = b - lo
-                if record:
-                    row = rec[b, i // every]
-                    row[0] = v[j]
-                    row[1] = a[j]
-                    row[2] = a_des[j]
-                    row[3] = gap[j]
-                    row[4] = A[b, C.A_DSAFE]
-                    row[5] = v_lead[j]
-                    row[6] = rng[j]
-                    row[7] = I[b, P.I_GEAR]
-                    row[8] = S[b, P.S_TH]
-                    row[9] = S[b, P.S_P]
-                    row[10] = A[b, C.A_FOLLOW]
-                    row[11] = A[b, C.A_HOLD]
-                    row[12] = S[b, P.S_X]
-                    row[13] = lead_id[j]
-                # the grade where the car is, held over the control step (it moves at
-                # most a metre; grades change over tens of metres)
-                grade, road_knot[j] = grade_at(road_x, road_g, b, S[b, P.S_X], road_knot[j])
-                adhesion = mu[b]
-                for _ in range(sub):
-                    th, pc = L.lower_step(b, a_des[j], Cl, S, I, dt, lv, pv, maps, coast)
-                    P.plant_step(b, S, I, Q, O, th, pc, grade, adhesion, dt, pv, maps)
+                U[U_DSAFE, b - lo] = A[b, C.A_DSAFE]
+                U[U_FOLLOW, b - lo] = A[b, C.A_FOLLOW]
+                U[U_HOLD, b - lo] = A[b, C.A_HOLD]
+            _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv,
+                 maps, coast, every, rec)  # fmt: skip
 
 
 closed_loop_serial = nb.njit(cache=True, nogil=True, error_model="numpy")(_closed_loop)
 closed_loop_parallel = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)(
     _renamed(_closed_loop, "_closed_loop_parallel")
 )
+
+
+@_fn
+def sense_step(i, t, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd, W,
+               knot, offset, appeared, buf_r, buf_v):  # fmt: skip
+    """One control step's sensing for the whole batch (:func:`_sense`), for a loop
+    stepped from Python around any controller."""
+    _sense(i, t, 0, S.shape[0], S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
+           ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
+
+
+@_fn
+def act_step(i, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv, maps, coast,
+             every, rec):  # fmt: skip
+    """One control step's record, lower controller and plant for the whole batch
+    (:func:`_act`)."""
+    _act(i, 0, S.shape[0], S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv,
+         maps, coast, every, rec)  # fmt: skip

@@ -114,6 +114,60 @@ def chunk_bounds(ahead: np.ndarray, nchunks: int) -> np.ndarray:
     return np.unique(np.concatenate([[0], cuts, [b]])).astype(np.int64)
 
 
+class Batch:
+    """Everything a run of a batch needs, built once: the car and its states, the ACC
+    (whose safe distance places a ``safe`` start), the vehicles, radar and road arrays,
+    the record. :func:`run_arrays` runs it in one compiled call; :mod:`.stepped` steps
+    it from Python around any controller."""
+
+    def __init__(self, scenarios, control_dt, profile, fuzzy, car, every, settings, ahead):
+        self.car = car = car or _default_car()
+        self.scenarios = scenarios = list(scenarios)
+        b = len(scenarios)
+        self.dt = dt = DEFAULT_DT
+        self.sub = round(control_dt / dt)
+        if self.sub < 1 or abs(self.sub * dt - control_dt) > 1e-9:
+            raise ValueError(f"control_dt must be a multiple of the plant step {dt} s")
+        if not every >= 1:
+            raise ValueError("every must be >= 1")
+        self.control_dt, self.every, self.profile, self.settings = (
+            control_dt,
+            every,
+            profile,
+            settings,
+        )
+        self.n = n = round(max(s.duration for s in scenarios) / control_dt)
+        self.state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
+        self.acc = ACC(
+            self.set_speeds,
+            control_dt,
+            profile,
+            [s.policy for s in scenarios],
+            fuzzy,
+            settings,
+            self.time_gaps,
+        )
+        self.lead = lead_of(scenarios, self.acc.policy(self.state.speed))
+        self.rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
+        self.ahead = _ahead(b, ahead)
+        self.rd, self.nbuf = _radar(scenarios, control_dt)
+        self.first = _first(scenarios)
+        self.road = _road(scenarios)
+
+    @property
+    def set_speeds(self) -> np.ndarray:
+        return np.array([s.set_speed for s in self.scenarios], dtype=float)
+
+    @property
+    def time_gaps(self) -> np.ndarray:
+        """The drivers' time-gap settings (s), NaN where a scenario leaves it to the
+        controller."""
+        return np.array([np.nan if s.time_gap is None else s.time_gap for s in self.scenarios])
+
+    def t(self) -> np.ndarray:
+        return np.arange(self.rec.shape[1]) * self.every * self.control_dt
+
+
 def run_arrays(
     scenarios,
     control_dt: float = 0.02,
@@ -131,39 +185,16 @@ def run_arrays(
     or ``i - 1`` where row ``i`` follows row ``i - 1``'s car (a platoon: then the
     scenario's ``lead_gap0`` is the gap to that car at the start, and its lead profile
     is not used)."""
-    car = car or _default_car()
-    scenarios = list(scenarios)
-    b = len(scenarios)
-    dt = DEFAULT_DT
-    sub = round(control_dt / dt)
-    if sub < 1 or abs(sub * dt - control_dt) > 1e-9:
-        raise ValueError(f"control_dt must be a multiple of the plant step {dt} s")
-    if not every >= 1:
-        raise ValueError("every must be >= 1")
-    n = round(max(s.duration for s in scenarios) / control_dt)
-    state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
-    acc = ACC(
-        [s.set_speed for s in scenarios],
-        control_dt,
-        profile,
-        [s.policy for s in scenarios],
-        fuzzy,
-        settings,
-        [np.nan if s.time_gap is None else s.time_gap for s in scenarios],
-    )
-    lead = lead_of(scenarios, acc.policy(state.speed))
-    rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
-    ahead = _ahead(b, ahead)
-    parallel = b >= PARALLEL_FROM
-    kernel = closed_loop_parallel if parallel else closed_loop_serial
-    bounds = chunk_bounds(ahead, min(b, 8 * numba.get_num_threads()))  # serial: in turn
-    rd, nbuf = _radar(scenarios, control_dt)
-    s = state
+    bt = Batch(scenarios, control_dt, profile, fuzzy, car, every, settings, ahead)
+    b = bt.rec.shape[0]
+    kernel = closed_loop_parallel if b >= PARALLEL_FROM else closed_loop_serial
+    bounds = chunk_bounds(bt.ahead, min(b, 8 * numba.get_num_threads()))  # serial: in turn
+    s, acc, lead, car = bt.state, bt.acc, bt.lead, bt.car
     kernel(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
-           lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, _first(scenarios),
-           ahead, rd, *_road(scenarios), n, control_dt, sub, dt, car._pv(dt), car.lv,
-           car.maps, car.coast, every, bounds, nbuf, rec)  # fmt: skip
-    return np.arange(rec.shape[1]) * every * control_dt, rec
+           lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead,
+           bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt, car._pv(bt.dt), car.lv, car.maps,
+           car.coast, every, bounds, bt.nbuf, bt.rec)  # fmt: skip
+    return bt.t(), bt.rec
 
 
 def simulate(
@@ -174,6 +205,7 @@ def simulate(
     car: Vehicle | None = None,
     settings=None,
     ahead=None,
+    controller: str | None = None,
 ):
     """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
     its own safe-distance policy; returns a DataFrame (columns in the module doc).
@@ -182,7 +214,13 @@ def simulate(
     place of the arguments, which are the defaults; scenarios that differ in them run
     in separate batches. ``fuzzy=False`` runs the fixed-gain PID baseline; ``settings``
     are the controller's (:func:`fuzzyacc.control.settings.load_settings`); ``ahead``
-    makes platoons (:func:`run_arrays`; one batch)."""
+    makes platoons (:func:`run_arrays`; one batch).
+
+    ``controller`` (a name of :data:`fuzzyacc.control.registry.CONTROLLERS`) runs that
+    controller in the loop stepped from Python (:mod:`.stepped`; ``fuzzy`` is then
+    unused), timed: ``frame.attrs["step_cost_us"]`` is the mean wall time of its step
+    per car and control step (µs), and a controller's own channels (the MPC's) are
+    columns too."""
     import pandas as pd
 
     scenarios = list(scenarios)
@@ -193,21 +231,34 @@ def simulate(
     if ahead is not None and len(groups) > 1:
         raise ValueError("a platoon's scenarios must share vehicle, profile and control rate")
     frames: list = [None] * len(scenarios)
+    spent = steps = 0.0
     for (vehicle, prof, dt), rows in groups.items():
         batch = [scenarios[i] for i in rows]
         the_car = car if vehicle is None else _car(vehicle)
-        t, rec = run_arrays(batch, dt, prof, fuzzy, the_car, settings=settings, ahead=ahead)
+        extra = {}
+        if controller is None:
+            t, rec = run_arrays(batch, dt, prof, fuzzy, the_car, settings=settings, ahead=ahead)
+        else:
+            from .stepped import run_stepped
+
+            t, rec, extra, cost = run_stepped(batch, controller, dt, prof, the_car,
+                                              settings=settings, ahead=ahead)  # fmt: skip
+            spent, steps = spent + cost * rec.shape[0] * t.size, steps + rec.shape[0] * t.size
         for j, (i, s) in enumerate(zip(rows, batch, strict=True)):
-            frames[i] = _frame(s, t, rec[j])
-    return pd.concat(frames, ignore_index=True)
+            frames[i] = _frame(s, t, rec[j], {k: v[j] for k, v in extra.items()})
+    frame = pd.concat(frames, ignore_index=True)
+    if controller is not None:
+        frame.attrs["step_cost_us"] = 1e6 * spent / steps
+    return frame
 
 
-def _frame(s, t, rec):
+def _frame(s, t, rec, extra=None):
     import pandas as pd
 
     keep = t < s.duration - 1e-9
     data = {"scenario": s.name, "t": t[keep]}
     data.update({key: rec[keep, k] for k, key in enumerate(CHANNELS)})
+    data.update({key: x[keep] for key, x in (extra or {}).items()})
     frame = pd.DataFrame(data)
     frame["mode"] = np.where(frame.pop("following") > 0.5, "FC", "CC")
     frame["holding"] = frame["holding"] > 0.5

@@ -1,0 +1,85 @@
+"""The closed loop stepped from Python around any controller.
+
+Each control step calls the compiled sensing half of the whole-run kernel (vehicles,
+radar with its noise, dropouts and latency), the controller's ``step``, then the
+compiled acting half (record, lower controller, plant): the same code as
+:func:`.closed_loop.run_arrays`, with the controller in between a Python object. It is
+how the peers (:mod:`fuzzyacc.control.registry`) run on our car, and it times them.
+A controller that names per-step figures of its own in ``channels`` (the MPC's slack
+and solver failures) has them recorded too.
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+
+import numpy as np
+
+from ..control.registry import make_controller
+from ._loop import (
+    U_DSAFE,
+    U_FOLLOW,
+    U_HOLD,
+    U_N,
+    W_A,
+    W_RATE,
+    W_RNG,
+    W_V,
+    act_step,
+    sense_scratch,
+    sense_step,
+)
+from .closed_loop import Batch
+
+
+def run_stepped(
+    scenarios,
+    controller: str = "fuzzy-pid",
+    control_dt: float = 0.02,
+    profile: str = "paper",
+    car=None,
+    every: int = 1,
+    settings=None,
+    ahead=None,
+):
+    """Run the batch with ``controller`` (a name of
+    :data:`fuzzyacc.control.registry.CONTROLLERS`, or an object made for this batch by
+    :func:`~fuzzyacc.control.registry.make_controller`); returns ``(t, rec, extra,
+    cost)``: ``t`` and ``rec`` as :func:`.closed_loop.run_arrays`'s, ``extra`` the
+    controller's own ``channels`` (name: (B, N) array), ``cost`` the mean wall time of
+    the controller's step per car (s): the time of its calls over their number and the
+    batch's cars."""
+    bt = Batch(scenarios, control_dt, profile, True, car, every, settings, ahead)
+    if isinstance(controller, str):
+        controller = make_controller(controller, bt.set_speeds, control_dt, profile,
+                                     [s.policy for s in bt.scenarios], bt.time_gaps,
+                                     settings)  # fmt: skip
+    b = bt.rec.shape[0]
+    W, knot, offset, appeared, buf_r, buf_v = sense_scratch(b, int(bt.first[-1]), bt.nbuf)
+    U = np.zeros((U_N, b))
+    extra = {k: np.full(bt.rec.shape[:2], np.nan) for k in getattr(controller, "channels", ())}
+    s, lead, car = bt.state, bt.lead, bt.car
+    pv = car._pv(bt.dt)
+    spent = 0.0
+    warm = copy.deepcopy(controller)  # compiled on first use: a copy takes that step
+    for i in range(bt.n):
+        sense_step(i, i * control_dt, s.S, lead.times, lead.speeds, lead._travelled, lead.gap0,
+                   lead.t_in, lead.t_out, bt.first, bt.ahead, bt.rd, W, knot, offset, appeared,
+                   buf_r, buf_v)  # fmt: skip
+        if warm is not None:
+            warm.step(W[W_RNG], W[W_RATE], W[W_V], W[W_A])
+            warm = None
+        start = time.perf_counter()
+        a_des = controller.step(W[W_RNG], W[W_RATE], W[W_V], W[W_A])
+        spent += time.perf_counter() - start
+        U[U_DSAFE] = controller.d_safe
+        U[U_FOLLOW] = controller.following
+        U[U_HOLD] = controller.holding
+        if i % every == 0:
+            for k, rows in extra.items():
+                rows[:, i // every] = getattr(controller, k)
+        act_step(i, s.S, s.I, s.Q, s.O, s.C, W, U, np.ascontiguousarray(a_des, dtype=float),
+                 *bt.road, bt.sub, bt.dt, pv, car.lv, car.maps, car.coast, every,
+                 bt.rec)  # fmt: skip
+    return bt.t(), bt.rec, extra, spent / max(bt.n * b, 1)
