@@ -34,3 +34,16 @@ def test_the_peers_page_python_runs(capsys):
     exec(compile(_python_block("peers.md", "Python"), "docs/peers.md", "exec"), namespace)
     assert len(namespace["table"]) == 4 * 3
     assert "step_cost_us" in capsys.readouterr().out
+
+
+def test_the_sweeps_page_python_runs(tmp_path, monkeypatch, capsys):
+    root = DOCS.parent
+    (tmp_path / "examples").mkdir()
+    text = (root / "examples" / "sweep-lead-brake.yaml").read_text()
+    (tmp_path / "examples" / "sweep-lead-brake.yaml").write_text(
+        text.replace("samples: 200", "samples: 6").replace("batch: 100", "batch: 3"))  # fmt: skip
+    monkeypatch.chdir(tmp_path)
+    namespace: dict = {}
+    exec(compile(_python_block("sweeps.md", "Python"), "docs/sweeps.md", "exec"), namespace)
+    assert len(namespace["table"]) == 6 and (tmp_path / "out" / "lead-brake.parquet").is_file()
+    assert "collisions_within_authority" in capsys.readouterr().out

@@ -324,16 +324,25 @@ def cmd_replay(args) -> None:
         print(f"wrote {args.report}")
 
 
-def _progress(total_label: str):
-    """A progress callback: a rich bar in a terminal, nothing in CI or when piped."""
+def _progress(total_label: str, unit: str | None = None):
+    """A progress callback: a rich bar in a terminal, nothing in CI or when piped;
+    ``unit`` adds the rate (``unit``/s)."""
     import os
 
     if not sys.stderr.isatty() or os.environ.get("CI"):
         return None, None
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+    from rich.text import Text
 
-    bar = Progress("[progress.description]{task.description}", BarColumn(),
-                   MofNCompleteColumn(), TimeRemainingColumn(), transient=True)  # fmt: skip
+    columns = ["[progress.description]{task.description}", BarColumn(), MofNCompleteColumn()]
+    if unit is not None:
+
+        class Rate(TimeRemainingColumn):
+            def render(self, task):
+                return Text(f"{task.speed:,.0f} {unit}/s" if task.speed else f"- {unit}/s")
+
+        columns.append(Rate())
+    bar = Progress(*columns, TimeRemainingColumn(), transient=True)
     task = bar.add_task(total_label, total=None)
     bar.start()
     return bar, lambda done, total: bar.update(task, completed=done, total=total)
@@ -426,6 +435,58 @@ def cmd_compare(args) -> None:
                               table)  # fmt: skip
         _write_atomic(Path(args.report), page)
         print(f"wrote {args.report}")
+
+
+def _sweep_client(args):
+    """A Dask client for --scheduler ADDRESS or --workers N, or None (this process)."""
+    if args.scheduler and args.workers:
+        raise UserError("--scheduler and --workers: give one or the other")
+    if args.workers is not None and args.workers < 1:
+        raise UserError(f"--workers: must be >= 1, got {args.workers}")
+    if not (args.scheduler or args.workers):
+        return None
+    from dask.distributed import Client, LocalCluster
+
+    if args.scheduler:
+        try:
+            return Client(args.scheduler, timeout="10s")
+        except (OSError, TimeoutError, ValueError) as err:
+            raise UserError(f"--scheduler: cannot reach {args.scheduler}: {err}") from None
+    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, dashboard_address=None)
+    return Client(cluster)
+
+
+def cmd_sweep(args) -> None:
+    from .metrics.sweep import failures
+    from .runner import run_sweep, save_worst
+    from .scenario.sweep import load_sweep
+
+    sweep = load_sweep(args.file)  # every sample's ends are checked first
+    out = Path(args.out)
+    if out.suffix.lower() != ".parquet":
+        raise UserError(f"--out: a .parquet file, got {args.out!r}")
+    client = _sweep_client(args)
+    bar, update = _progress(f"sweep {Path(args.file).name}", unit="samples")
+    shown = None if update is None else (lambda done, total, _s: update(done, total))
+    try:
+        table = run_sweep(sweep, out, resume=args.resume, client=client, progress=shown)
+    finally:
+        if bar is not None:
+            bar.stop()
+        if client is not None:
+            client.close()
+    summary = failures(table)
+    worst = save_worst(sweep, table, out.with_name(out.stem + ".worst"))
+    spec = sweep.spec
+    print(f"sweep {args.file}: {summary['samples']} samples ({len(sweep.parameters)} "
+          f"parameters), controller {spec.controller}, profile {spec.profile}")  # fmt: skip
+    for key, value in summary.items():
+        if key != "samples":
+            print(f"  {key}: {value}")
+    print(f"wrote {out}")
+    if worst:
+        w = sweep.spec.worst
+        print(f"wrote the {len(worst)} worst by {w.metric} to {worst[0].parent}/")
 
 
 FREQUENCIES_HZ = (0.01, 0.02, 0.04, 0.07, 0.1, 0.2, 0.4)
@@ -595,6 +656,13 @@ def parser() -> argparse.ArgumentParser:
     )
     cp.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
     cp.set_defaults(func=cmd_compare)
+    sw = sub.add_parser("sweep", help="run a sweep file: samples on the batch axis, Parquet")
+    sw.add_argument("file", help="sweep file (YAML): base scenario, parameters, samples")
+    sw.add_argument("--out", required=True, help="results file (.parquet), one row per sample")
+    sw.add_argument("--resume", action="store_true", help="continue a sweep that stopped")
+    sw.add_argument("--scheduler", help="a Dask scheduler (tcp://HOST:PORT) to run batches on")
+    sw.add_argument("--workers", type=int, help="a local Dask cluster of N worker processes")
+    sw.set_defaults(func=cmd_sweep)
     rp = sub.add_parser("replay", help="our ACC behind a recorded leader, beside the recorded car")
     rp.add_argument("trace", help="trace file (pair, raw OpenACC, csv), folder, or bundled "
                     "name (openacc, platoon7, platoon7_f2_Tesla_Model3, ...)")  # fmt: skip

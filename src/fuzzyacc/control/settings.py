@@ -167,5 +167,16 @@ def load_settings(path=None) -> ACCSettings:
         validate(ACCSettings, user, path, "settings")  # raises: names the file
     if "source" in user:
         raise FormatError(path, None, "source: Extra inputs are not permitted")
-    merged = _merge(_shipped_data(), user) | {"source": str(path)}
-    return validate(ACCSettings, merged, path, "settings")
+    return settings_from_mapping(user, path)
+
+
+def settings_from_mapping(data: dict, where) -> ACCSettings:
+    """Settings from a mapping (whole or in part) merged over the shipped ones;
+    ``where`` names it in errors and becomes the settings' ``source``."""
+    merged = _merge(_shipped_data(), data) | {"source": str(where)}
+    return validate(ACCSettings, merged, where, "settings")
+
+
+def shipped_mapping() -> dict:
+    """The shipped settings as the mapping their file holds (a fresh copy)."""
+    return _shipped_data()

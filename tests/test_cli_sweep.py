@@ -1,0 +1,156 @@
+"""`fuzzyacc sweep`: Parquet results, the failure summary and the worst cases as files
+that run again; a sweep killed mid-run resumes to the same results; a two-worker Dask
+cluster gives the same results as this process."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pandas as pd
+import pytest
+
+from fuzzyacc.cli import main
+from fuzzyacc.runner import run_sweep
+from fuzzyacc.scenario.sweep import load_sweep
+
+SWEEP = """base: lead-brake-2ms2
+samples: {n}
+seed: 11
+batch: {batch}
+parameters:
+  scenario.lead.events[0].brake.rate_ms2: {{min: 1.0, max: 3.5}}
+  scenario.host.time_gap_s: [1.0, 1.5, 2.0]
+  scenario.road.grade_pct: {{min: -3, max: 3}}
+metrics: [min_gap_m, min_ttc_s, max_required_decel]
+worst: {{metric: min_gap_m, keep: 3}}
+"""
+
+
+def _sweep_file(tmp_path, n=12, batch=4, name="sweep.yaml"):
+    path = tmp_path / name
+    path.write_text(SWEEP.format(n=n, batch=batch))
+    return path
+
+
+def test_results_summary_and_worst_cases(tmp_path, capsys):
+    path = _sweep_file(tmp_path)
+    out = tmp_path / "res.parquet"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    table = pd.read_parquet(out)
+    assert list(table["sample"]) == list(range(12))
+    assert {"scenario.lead.events[0].brake.rate_ms2", "min_gap_m", "collision", "iso_pass",
+            "takeover_request_count"} <= set(table.columns)  # fmt: skip
+    assert table["min_gap_m"].notna().all() and not table["collision"].any()
+    printed = capsys.readouterr().out
+    assert "collisions_within_authority: 0" in printed and "iso_violations" in printed
+    worst = sorted((tmp_path / "res.worst").glob("sample-*.yaml"))
+    assert len(worst) == 3
+    smallest = table.nsmallest(1, "min_gap_m")["sample"].iloc[0]
+    assert f"sample-{smallest:07d}.yaml" in [w.name for w in worst]
+    rerun = tmp_path / "rerun.jsonl"  # a worst case runs again to the same minimum gap
+    case = tmp_path / "res.worst" / f"sample-{smallest:07d}.yaml"
+    assert main(["run", str(case), "--profile", "iso15622", "--json", str(rerun)]) == 0
+    again = pd.read_json(rerun, lines=True)["min_gap_m"].iloc[0]
+    assert again == pytest.approx(table.loc[table["sample"] == smallest, "min_gap_m"].iloc[0])
+
+
+def test_killed_mid_run_it_resumes_to_the_same_results(tmp_path):
+    path = _sweep_file(tmp_path, n=40, batch=2)
+    whole = run_sweep(load_sweep(path), tmp_path / "whole.parquet")
+    out = tmp_path / "killed.parquet"
+    parts = tmp_path / "killed.parquet.parts"
+    env = {**os.environ, "CI": "1"}
+    proc = subprocess.Popen([sys.executable, "-m", "fuzzyacc.cli", "sweep", str(path), "--out",
+                             str(out)], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)  # fmt: skip
+    deadline = time.monotonic() + 120
+    while len(list(parts.glob("part-*.parquet"))) < 3 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done = len(list(parts.glob("part-*.parquet")))
+    assert 3 <= done < 20 and not out.exists()  # stopped mid-run, no half-written result
+    assert main(["sweep", str(path), "--out", str(out), "--resume"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), whole)
+
+
+def test_resume_refuses_a_changed_sweep(tmp_path, capsys):
+    path = _sweep_file(tmp_path, n=4, batch=2)
+    out = tmp_path / "r.parquet"
+    assert main(["sweep", str(path), "--out", str(out)]) == 0
+    path.write_text(path.read_text().replace("seed: 11", "seed: 12"))
+    assert main(["sweep", str(path), "--out", str(out), "--resume"]) == 2
+    assert "the sweep changed since" in capsys.readouterr().err
+
+
+def test_a_two_worker_local_cluster_gives_the_same_results(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    path = _sweep_file(tmp_path, n=8, batch=2)
+    here = run_sweep(load_sweep(path), tmp_path / "here.parquet")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:  # fmt: skip
+        with distributed.Client(cluster) as client:
+            assert len(client.scheduler_info()["workers"]) == 2
+            there = run_sweep(load_sweep(path), tmp_path / "there.parquet", client=client)
+    pd.testing.assert_frame_equal(here, there)
+
+
+def test_every_metric_a_sample_can_keep_is_a_figure_of_the_suite(tmp_path):
+    from fuzzyacc.metrics.sweep import METRICS
+
+    path = _sweep_file(tmp_path, n=2, batch=2)
+    path.write_text(
+        path.read_text().replace("metrics: [min_gap_m, min_ttc_s, max_required_decel]\n", "")
+    )
+    table = run_sweep(load_sweep(path), tmp_path / "all.parquet")
+    assert set(table.columns) == {"sample", *load_sweep(path).parameters, *METRICS}
+
+
+def test_an_unknown_metric_one_line_status_2_nothing_written(tmp_path, capsys):
+    path = _sweep_file(tmp_path, n=2, batch=2)
+    path.write_text(path.read_text().replace("min_ttc_s", "min_tcc_s"))
+    assert main(["sweep", str(path), "--out", str(tmp_path / "m.parquet")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "metrics: unknown 'min_tcc_s'" in err and "\n" not in err
+    assert not list(tmp_path.glob("m.*"))
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--out", "x.csv"], "--out: a .parquet file"),
+        (["--out", "x.parquet", "--workers", "0"], "--workers: must be >= 1"),
+        (
+            ["--out", "x.parquet", "--scheduler", "tcp://127.0.0.1:9", "--workers", "2"],
+            "give one or the other",
+        ),
+    ],
+)
+def test_bad_options_one_line_status_2(tmp_path, capsys, monkeypatch, argv, message):
+    path = _sweep_file(tmp_path, n=2, batch=2)
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", str(path), *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "\n" not in err
+    assert not list(tmp_path.glob("x.*"))
+
+
+def test_the_progress_bar_shows_samples_rate_and_time_left(monkeypatch):
+    from fuzzyacc import cli
+
+    monkeypatch.setattr(cli.sys.stderr, "isatty", lambda: True, raising=False)
+    monkeypatch.delenv("CI", raising=False)
+    bar, update = cli._progress("sweep", unit="samples")
+    for done in (0, 20, 40):
+        update(done, 100)
+        time.sleep(0.05)
+    task = bar.tasks[0]
+    shown = [str(c.render(task)) for c in bar.columns if hasattr(c, "render")]
+    bar.stop()
+    assert any("40/100" in s for s in shown)
+    assert any(s.endswith("samples/s") and s[0].isdigit() for s in shown)
+    assert task.time_remaining is not None
