@@ -154,3 +154,35 @@ def test_the_progress_bar_shows_samples_rate_and_time_left(monkeypatch):
     assert any("40/100" in s for s in shown)
     assert any(s.endswith("samples/s") and s[0].isdigit() for s in shown)
     assert task.time_remaining is not None
+
+
+def test_vehicle_and_controller_parameters_run_in_their_own_groups(tmp_path):
+    """A grid over the car's mass and the FC's Kp: four groups, each its own batch; a
+    sample's row is what running its scenario with that car and those settings gives."""
+    from fuzzyacc.control.saturation import load_profiles
+    from fuzzyacc.control.settings import settings_from_mapping
+    from fuzzyacc.metrics.suite import score
+    from fuzzyacc.sim.closed_loop import simulate
+    from fuzzyacc.vehicle import Vehicle
+    from fuzzyacc.vehicle.params import parse_vehicle
+
+    path = tmp_path / "grid.yaml"
+    path.write_text("""base: approach-slower-100-to-60
+mode: grid
+parameters:
+  vehicle.body.mass: [1200, 2400]
+  controller.following.base_gains[0]: [0.06, 0.12]
+metrics: [rms_spacing_error_m, rms_jerk]
+""")
+    sweep = load_sweep(path)
+    table = run_sweep(sweep, tmp_path / "grid.parquet")
+    assert len(table) == 4 and table["rms_spacing_error_m"].nunique() == 4
+    _, vehicle, settings = sweep.mappings(3)
+    acc = settings_from_mapping(settings, "x")
+    alone = sweep.scenario(3)
+    car = Vehicle(parse_vehicle(vehicle))
+    frame = simulate([alone], 0.02, "iso15622", car=car,
+                     settings=acc)  # fmt: skip
+    row = score(frame, alone, load_profiles(acc), "iso15622")
+    assert row["rms_spacing_error_m"] == table.loc[3, "rms_spacing_error_m"]
+    assert row["rms_jerk"] == table.loc[3, "rms_jerk"]

@@ -1,0 +1,126 @@
+"""Benchmark: simulated vehicle-seconds per wall second, ours against Eclipse SUMO.
+
+Ours: the closed loop (full powertrain at 250 Hz, fuzzy PID with exact centroids at
+50 Hz), 70 s random follow scenarios (bench/closed_loop.py's), for batches of 1, 100,
+10,000 and 100,000, each in a process of its own so that its peak resident memory is
+its own; the record is metrics-sized (one sample a second: what a sweep keeps). SUMO:
+its ACC model (libsumo, in-process) behind the same leaders, 200 pairs each on a road
+of its own, at 0.1 s and 0.01 s steps; every simulated vehicle counts, leaders
+included (a measure in SUMO's favour: ours counts only the controlled cars). Beside
+them, how our cost grows with scenario length and control rate (batch 1,000).
+
+Last line: one JSON object with ``ours_vehicle_s_per_s`` (keyed by batch size),
+``sumo_dt0.1_vehicle_s_per_s``, ``sumo_dt0.01_vehicle_s_per_s``,
+``ratio_vs_sumo_dt0.01`` (ours at 10,000 over SUMO at 0.01 s), ``peak_rss_mb_100000``
+and ``peak_rss_mb`` (by batch size). Goals: over 5*10^4 vehicle-s/s, at least 3 times
+SUMO at 0.01 s, memory linear and under 2 GB at 100,000. Writes out/throughput.png.
+
+Run as ``.venv/bin/python bench/throughput.py`` (``--quick``: batches up to 10,000).
+"""
+
+from __future__ import annotations
+
+import json
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from closed_loop import DURATION, random_follow
+from fuzzyacc.scenario.scenario import Scenario
+from fuzzyacc.sim.closed_loop import run_arrays
+
+GOAL_RATE = 5e4
+GOAL_SUMO_RATIO = 3.0
+GOAL_RSS_MB = 2048.0
+BATCHES = (1, 100, 10_000, 100_000)
+SUMO_PAIRS = 200
+EVERY_S = 1.0  # the record: one sample a second
+CONTROL_STEPS = (0.04, 0.02, 0.008)  # s: 25, 50 and 125 Hz (multiples of the 4 ms plant)
+
+
+def _stretched(scenarios, duration: float):
+    """The same follow scenarios over ``duration`` (their profiles held after 70 s)."""
+    return [Scenario(s.name, duration, s.speed0, s.set_speed, s.lead_times, s.lead_speeds,
+                     s.lead_gap0, s.lead_in) for s in scenarios]  # fmt: skip
+
+
+def ours(n: int, duration: float = DURATION, control_dt: float = 0.02) -> float:
+    """Vehicle-seconds per wall second of ``n`` scenarios in one batch (after a warm-up
+    batch that loads the compiled kernels)."""
+    scenarios = _stretched(random_follow(n), duration)
+    every = round(EVERY_S / control_dt)
+    run_arrays(scenarios[: min(n, 100)], control_dt, every=every)  # load the kernels
+    start = time.perf_counter()
+    run_arrays(scenarios, control_dt, every=every)
+    return n * duration / (time.perf_counter() - start)
+
+
+def _child(n: int) -> dict:
+    """``ours(n)`` in a fresh process: its rate and its peak resident memory."""
+    out = subprocess.run([sys.executable, __file__, "--child", str(n)], check=True,
+                         capture_output=True, text=True)  # fmt: skip
+    return json.loads(out.stdout.splitlines()[-1])
+
+
+def sumo(dt: float) -> float:
+    from _sumo import run_pairs
+
+    r = run_pairs(random_follow(SUMO_PAIRS), dt, DURATION)
+    return r["vehicle_s"] / r["wall_s"]
+
+
+def main(quick: bool) -> None:
+    sizes = [n for n in BATCHES if not quick or n <= 10_000]
+    sumo_rates = {dt: sumo(dt) for dt in (0.1, 0.01)}
+    print(f"SUMO ACC (libsumo), {SUMO_PAIRS} pairs: dt 0.1 s {sumo_rates[0.1]:10.4g}, dt 0.01 s "
+          f"{sumo_rates[0.01]:10.4g} vehicle-s/s (leaders counted)", flush=True)  # fmt: skip
+    lengths = {f"{d:g}": ours(1000, d) for d in (35.0, 70.0, 140.0)}
+    print("ours, batch 1000 by scenario length (s):", {k: f"{v:.4g}" for k, v in lengths.items()})
+    rates = {f"{1 / dt:g}": ours(1000, control_dt=dt) for dt in CONTROL_STEPS}
+    print("ours, batch 1000 by control rate (Hz):", {k: f"{v:.4g}" for k, v in rates.items()})
+    print("ours: full powertrain 250 Hz, fuzzy PID (exact) 50 Hz, 70 s follow scenarios")
+    runs = {}
+    for n in sizes:
+        runs[n] = _child(n)
+        print(f"  batch {n:>7}: {runs[n]['vehicle_s_per_s']:10.4g} vehicle-s/s, peak RSS "
+              f"{runs[n]['peak_rss_mb']:7.0f} MB", flush=True)  # fmt: skip
+    rate = {str(n): runs[n]["vehicle_s_per_s"] for n in sizes}
+    rss = {str(n): runs[n]["peak_rss_mb"] for n in sizes}
+    ratio = rate["10000"] / sumo_rates[0.01]
+    best = max(rate.values())
+    print(f"goal > {GOAL_RATE:g} vehicle-s/s: {'met' if best > GOAL_RATE else 'missed'} "
+          f"(best {best:.4g}, ratio {best / GOAL_RATE:.2f})")  # fmt: skip
+    print(f"ours at 10,000 / SUMO at 0.01 s: {ratio:.2f} (goal >= {GOAL_SUMO_RATIO:g}: "
+          f"{'met' if ratio >= GOAL_SUMO_RATIO else 'missed'})")  # fmt: skip
+    if "100000" in rss:
+        met = rss["100000"] < GOAL_RSS_MB
+        print(f"peak RSS at 100,000: {rss['100000']:.0f} MB (goal < {GOAL_RSS_MB:g}: "
+              f"{'met' if met else 'missed'})")  # fmt: skip
+    from fuzzyacc.report.throughput import throughput_figure
+
+    fig = throughput_figure(rate, rss, sumo_rates, lengths, rates)
+    Path("out").mkdir(exist_ok=True)
+    fig.savefig("out/throughput.png", dpi=110)
+    print("wrote out/throughput.png")
+    print(json.dumps({
+        "ours_vehicle_s_per_s": rate,
+        "sumo_dt0.1_vehicle_s_per_s": sumo_rates[0.1],
+        "sumo_dt0.01_vehicle_s_per_s": sumo_rates[0.01],
+        "ratio_vs_sumo_dt0.01": ratio,
+        "peak_rss_mb_100000": rss.get("100000"),
+        "peak_rss_mb": rss,
+        "by_length_s": lengths,
+        "by_control_rate_hz": rates,
+    }))  # fmt: skip
+
+
+if __name__ == "__main__":
+    if sys.argv[1:2] == ["--child"]:
+        n = int(sys.argv[2])
+        value = ours(n)
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # kB on Linux
+        print(json.dumps({"vehicle_s_per_s": value, "peak_rss_mb": peak}))
+    else:
+        main("--quick" in sys.argv)
