@@ -78,6 +78,7 @@ parameters:
         (("seed: 3", "seed: 3\ncontroller: lqr"), "controller: one of"),
         (("seed: 3", "seed: 3\nsurprise: 1"), "surprise: Extra inputs are not permitted"),
         (("[0.06, 0.09]", "[]"), "base_gains[0]"),
+        ((BASE[BASE.index("parameters:") :], "parameters: {}\n"), "parameters: Dictionary should"),
     ],
 )
 def test_mistakes_get_one_line_naming_the_field(tmp_path, change, message):

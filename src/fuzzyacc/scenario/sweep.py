@@ -32,7 +32,7 @@ from ..control.settings import settings_from_mapping, shipped_mapping
 from ..errors import FormatError
 from ..files import read_text
 from ..validate import load_yaml, validate
-from .files import _library, builtin_files, parse_scenario
+from .files import builtin_files, parse_scenario
 
 KINDS = ("scenario", "vehicle", "controller")
 _STEP = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)")
@@ -58,7 +58,9 @@ class SweepFile(_Strict):
     mode: Literal["random", "grid"] = "random"
     samples: Annotated[int, Field(ge=1, le=10_000_000)] | None = None
     seed: Annotated[int, Field(ge=0)] = 0
-    parameters: dict[str, Range | Annotated[list[float], Field(min_length=1)]]
+    parameters: Annotated[
+        dict[str, Range | Annotated[list[float], Field(min_length=1)]], Field(min_length=1)
+    ]
     metrics: list[str] | None = None
     batch: Annotated[int, Field(ge=1, le=100_000)] = 512
     profile: Literal["paper", "iso15622"] = "iso15622"
@@ -201,7 +203,7 @@ def _base(spec: str, where, base_dir: Path | None):
         raise FormatError(where, None, f"base: no such built-in scenario or file {spec!r}")
     text = files[spec].read_text(encoding="utf-8")
     data = load_yaml(text, f"fuzzyacc:data/scenarios/{spec}.yaml")
-    return spec, data, Path(str(files[spec])).parent if _library() else None
+    return spec, data, Path(str(files[spec])).parent
 
 
 def _vehicle_data(spec, folder: Path | None, where) -> dict:
