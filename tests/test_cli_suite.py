@@ -184,3 +184,11 @@ def test_progress_bar_only_in_a_terminal(monkeypatch):
     bar, update = cli._progress("x")
     update(3, 10)
     bar.stop()
+
+
+def test_a_peer_runs_the_suite_too(tmp_path):
+    out = tmp_path / "idm.jsonl"
+    assert main(["suite", "paper", "--controller", "idm", "--json", str(out)]) == 0
+    rows = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [r["controller"] for r in rows] == ["idm"] * len(GROUPS["paper"])
+    assert all(r["step_cost_us"] > 0 and r["collision"] is False for r in rows)

@@ -365,8 +365,9 @@ def cmd_suite(args) -> None:
     settings = load_settings(args.settings)
     bar, progress = _progress(f"suite {args.suite}")
     try:
-        runs, rows = run_suite([s for s, _ in cases], args.profile,
-                               args.controller == "fuzzy-pid", settings, progress)  # fmt: skip
+        peer = None if args.controller in ("fuzzy-pid", "pid") else args.controller
+        runs, rows = run_suite([s for s, _ in cases], args.profile, args.controller == "fuzzy-pid",
+                               settings, progress, controller=peer)  # fmt: skip
     finally:
         if bar is not None:
             bar.stop()
@@ -561,18 +562,21 @@ def _platoon_json(args, trace, result, response) -> dict:
     return out
 
 
-def _controller_arguments(p, profile: str = "paper") -> None:
+def _controller_arguments(p, profile: str = "paper", peers: bool = False) -> None:
     p.add_argument(
         "--profile",
         default=profile,
         choices=("paper", "iso15622"),
         help=f"saturation profile (default: {profile}; a scenario's own comes first)",
     )
+    from .control.registry import CONTROLLERS
+
     p.add_argument(
         "--controller",
         default="fuzzy-pid",
-        choices=("fuzzy-pid", "pid"),
-        help="fuzzy-pid (default) or the fixed-gain pid baseline",
+        choices=CONTROLLERS if peers else ("fuzzy-pid", "pid"),
+        help="fuzzy-pid (default) or the fixed-gain pid baseline"
+        + (", or a peer: sumo-acc, mpc, idm (docs/peers.md)" if peers else ""),
     )
     p.add_argument("--settings", help="controller settings file merged over the shipped ones")
 
@@ -632,7 +636,7 @@ def parser() -> argparse.ArgumentParser:
     su.add_argument("suite", help="suite name (standard), group (paper) or folder of files")
     su.add_argument("--json", help="write the figures as JSON Lines, one object per scenario")
     su.add_argument("--report", help="write an HTML report (self-contained)")
-    _controller_arguments(su, profile="iso15622")
+    _controller_arguments(su, profile="iso15622", peers=True)
     su.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
     su.set_defaults(func=cmd_suite)
     cp = sub.add_parser("compare", help="controllers side by side on a suite: tables, report")
