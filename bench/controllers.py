@@ -23,10 +23,9 @@ from __future__ import annotations
 
 import json
 
-from fuzzyacc.control.registry import CONTROLLERS, make_controller
+from fuzzyacc.control.registry import CONTROLLERS
 from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.scenario.library import resolve
-from fuzzyacc.sim.closed_loop import Batch
 from fuzzyacc.sim.stepped import run_stepped
 
 GOAL_RATIO = 100.0
@@ -38,10 +37,7 @@ def cost_us(scenarios, name: str, settings=None, repeats: int = 3) -> float:
     """Best of ``repeats`` runs: the controller's mean step per car (µs)."""
     best = float("inf")
     for _ in range(repeats):
-        bt = Batch(scenarios, 0.02, PROFILE, True, None, 1, settings, None)
-        ctrl = make_controller(name, bt.set_speeds, 0.02, PROFILE,
-                               [s.policy for s in scenarios], bt.time_gaps, settings)  # fmt: skip
-        *_, cost = run_stepped(scenarios, ctrl, 0.02, PROFILE, settings=settings)
+        *_, cost = run_stepped(scenarios, name, 0.02, PROFILE, settings=settings)
         best = min(best, cost * 1e6)
     return best
 

@@ -468,9 +468,8 @@ def cmd_sweep(args) -> None:
         raise UserError(f"--out: a .parquet file, got {args.out!r}")
     client = _sweep_client(args)
     bar, update = _progress(f"sweep {Path(args.file).name}", unit="samples")
-    shown = None if update is None else (lambda done, total, _s: update(done, total))
     try:
-        table = run_sweep(sweep, out, resume=args.resume, client=client, progress=shown)
+        table = run_sweep(sweep, out, resume=args.resume, client=client, progress=update)
     finally:
         if bar is not None:
             bar.stop()

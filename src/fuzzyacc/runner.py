@@ -15,7 +15,6 @@ import hashlib
 import json
 import os
 import shutil
-import time
 from pathlib import Path
 
 from .errors import FuzzyaccError
@@ -72,8 +71,8 @@ def _prepare(sweep, out: Path, resume: bool) -> tuple[Path, list[list[int]], set
 def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
     """Run ``sweep`` (:func:`fuzzyacc.scenario.sweep.load_sweep`) into ``out``; returns
     the results DataFrame. ``client``: a ``dask.distributed.Client`` to send the
-    batches to (None: this process). ``progress(done, total, seconds)`` after each
-    batch, in samples."""
+    batches to (None: this process). ``progress(done, total)`` after each batch, in
+    samples (as :func:`fuzzyacc.metrics.suite.run_suite` calls it)."""
     import pandas as pd
 
     check_metrics(sweep)
@@ -83,17 +82,16 @@ def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
     todo = [k for k in range(len(batches)) if k not in done]
     total = len(sweep)
     finished = sum(len(batches[k]) for k in done)
-    start = time.perf_counter()
 
     def store(k, rows):
         nonlocal finished
         _write_parquet(pd.DataFrame(rows), parts / f"part-{k:06d}.parquet")
         finished += len(batches[k])
         if progress is not None:
-            progress(finished, total, time.perf_counter() - start)
+            progress(finished, total)
 
     if progress is not None:
-        progress(finished, total, 0.0)
+        progress(finished, total)
     if client is None:
         for k in todo:
             store(k, run_batch(sweep, batches[k]))

@@ -84,7 +84,6 @@ class MPC(_Law):
         self.inaccurate = np.zeros(b, dtype=np.int64)  # solved to OSQP's lower accuracy
         self.mpc_slack = np.zeros(b)  # the step's largest danger-zone slack, m
         self.mpc_failed = np.zeros(b)  # 1 where the step's solve failed
-        self.solves = 0
 
     # -- prediction ---------------------------------------------------------------------
     def lead_path(self, v_lead):
@@ -113,10 +112,11 @@ class MPC(_Law):
         run = np.cumsum(np.diff(self.t, prepend=0.0) * v, axis=1)
         return run + self.distance(v)
 
-    def distance(self, v, time_gap=None):
-        """Desired distance to the obstacle ``v^2 / (2 b) + T v + stop`` (m)."""
-        tg = self.time_gap[:, None] if time_gap is None else time_gap
-        return v**2 / (2 * self.p["comfort_brake"]) + tg * v + self.p["stop_distance"]
+    def distance(self, v):
+        """Desired distance to the obstacle ``v^2 / (2 b) + T v + stop`` (m); ``v``
+        (B, nodes)."""
+        p = self.p
+        return v**2 / (2 * p["comfort_brake"]) + self.time_gap[:, None] * v + p["stop_distance"]
 
     def _estimate(self, rng, rate, v):
         """Filter the lead's acceleration from its speed, step to step (m/s²)."""
@@ -156,16 +156,16 @@ class MPC(_Law):
             u[i], self.mpc_slack[i] = self._solve(i, P[i], q[i], A[i], lo[i], hi[i], prev_a[i])
         self.mpc_failed = np.isnan(self.mpc_slack).astype(float)
         # inside the danger zone now, no plan can help: that is slack too
-        now = lead[:, 0] - self.p["danger_factor"] * self.distance(v[:, None])[:, 0]
+        distance_now = self.distance(v[:, None])[:, 0]
+        now = lead[:, 0] - self.p["danger_factor"] * distance_now
         self.mpc_slack = np.where(target, np.maximum(self.mpc_slack, -now), self.mpc_slack)
         zero = np.zeros((b, 1))
         plans_a = a0[:, None] + np.concatenate([zero, u @ self.Ma.T], axis=1)
         plans_v = v[:, None] + a0[:, None] * self.t + np.concatenate([zero, u @ self.Mv.T], axis=1)
         out = a0 + u[:, 0] * self.dt  # the plan one control step on
         self.plan_a, self.plan_v = plans_a, plans_v
-        self.d_safe = np.where(target, self.distance(v[:, None])[:, 0]
-                               - np.maximum(v_lead, 0) ** 2 / (2 * self.p["comfort_brake"]),
-                               np.nan)  # fmt: skip
+        lead_stop = np.maximum(v_lead, 0) ** 2 / (2 * self.p["comfort_brake"])
+        self.d_safe = np.where(target, distance_now - lead_stop, np.nan)
         self.following = target & (lead[:, -1] <= obstacle[:, -1])
         return np.clip(out, self.a_min, cap)
 
@@ -210,7 +210,6 @@ class MPC(_Law):
         solver = self._solver(i, P, A)
         solver.update(q=q, l=lo, u=hi, Px=P[self._p_mask], Ax=A[self._a_mask])
         res = solver.solve(raise_error=False)
-        self.solves += 1
         status = osqp.SolverStatus(res.info.status_val)
         self.inaccurate[i] += status == osqp.SolverStatus.OSQP_SOLVED_INACCURATE
         solved = status in (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)

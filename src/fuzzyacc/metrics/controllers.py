@@ -46,8 +46,7 @@ FAMILIES = ("safety", "comfort", "tracking")
 def compare_controllers(scenarios, controllers=CONTROLLERS, profile: str = "iso15622",
                         settings=None, progress=None):  # fmt: skip
     """``(runs, table)``: every run's DataFrame with a ``controller`` column, and one
-    row per scenario and controller with the suite's figures, ``step_cost_us`` and
-    ``takeover_request_count``.
+    row per scenario and controller with the suite's figures and ``step_cost_us``.
     ``progress(done, total)`` is called as batches finish, counting over controllers."""
     import pandas as pd
 
@@ -65,7 +64,7 @@ def compare_controllers(scenarios, controllers=CONTROLLERS, profile: str = "iso1
         runs, scored = run_suite(scenarios, profile, settings=settings, progress=done,
                                  controller=c)  # fmt: skip
         frames.append(runs.assign(controller=c))
-        rows.extend({**r, "takeover_request_count": len(r["takeover_requests"])} for r in scored)
+        rows.extend(scored)
     return pd.concat(frames, ignore_index=True), pd.DataFrame(rows)
 
 

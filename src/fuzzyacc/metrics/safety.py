@@ -13,7 +13,8 @@ deceleration the situation requires, and takeover requests.
 - a **takeover request** is raised where the required deceleration exceeds what the ACC
   may command (the saturation profile's ``-a_min``): the ACC cannot keep the car safe on
   its own. ``takeover_request_s`` is the first such time (None if never),
-  ``takeover_requests`` the start times of each spell.
+  ``takeover_requests`` the start times of each spell (``takeover_request_count`` of
+  them).
 """
 
 from __future__ import annotations
@@ -82,4 +83,5 @@ def safety_metrics(frame, decel_limit: float) -> dict:
         "max_required_decel": float(need.max()) if need.size else 0.0,
         "takeover_request_s": starts[0] if starts else None,
         "takeover_requests": starts,
+        "takeover_request_count": len(starts),
     }

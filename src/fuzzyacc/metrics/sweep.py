@@ -40,7 +40,6 @@ def check_metrics(sweep) -> None:
 
 
 def _kept(row: dict, metrics) -> dict:
-    row = {**row, "takeover_request_count": len(row.pop("takeover_requests"))}
     names = list(SUMMARY_METRICS) + [m for m in (metrics or METRICS) if m not in SUMMARY_METRICS]
     return {m: np.nan if row[m] is None else row[m] for m in names}
 

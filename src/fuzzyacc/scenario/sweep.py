@@ -72,7 +72,7 @@ class Sweep:
     """A validated sweep: its spec, the base mappings and the sample table."""
 
     def __init__(self, spec: SweepFile, where, base_dir: Path | None):
-        self.spec, self.where, self.base_dir = spec, str(where), base_dir
+        self.spec, self.where = spec, str(where)
         self.base_name, self.base_data, self.base_folder = _base(spec.base, where, base_dir)
         self.vehicle_data = _vehicle_data(self.base_data.get("host", {}).get("vehicle"),
                                           self.base_folder, where)  # fmt: skip
@@ -98,8 +98,7 @@ class Sweep:
             kind, path = p.split(".", 1)
             target = {"scenario": scenario, "vehicle": vehicle, "controller": settings}[kind]
             _put(target, path, value, self.where, p)
-        scenario.setdefault("run", {})
-        scenario["run"] = {**scenario["run"], "seed": sample_seed(self.spec.seed, i)}
+        scenario["run"] = {**scenario.get("run", {}), "seed": sample_seed(self.spec.seed, i)}
         scenario["name"] = f"{self.base_name}#{i}"
         return scenario, vehicle, settings
 

@@ -130,12 +130,7 @@ class Batch:
             raise ValueError(f"control_dt must be a multiple of the plant step {dt} s")
         if not every >= 1:
             raise ValueError("every must be >= 1")
-        self.control_dt, self.every, self.profile, self.settings = (
-            control_dt,
-            every,
-            profile,
-            settings,
-        )
+        self.control_dt, self.every = control_dt, every
         self.n = n = round(max(s.duration for s in scenarios) / control_dt)
         self.state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
         self.acc = ACC(
