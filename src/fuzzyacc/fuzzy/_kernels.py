@@ -289,6 +289,106 @@ def _hedged(y, hedges, r, p):
     return y
 
 
+@_inline
+def _segment(u0, f0, u1, f1):
+    """Area and first moment of the straight segment (u0, f0)-(u1, f1)."""
+    du = u1 - u0
+    return 0.5 * du * (f0 + f1), du * (f0 * (2.0 * u0 + u1) + f1 * (u0 + 2.0 * u1)) / 6.0
+
+
+@_inline
+def _cell(h0, h1):
+    """Area and first moment about u = 1/2, over u in [0, 1], of max(min(h0, 1 - u),
+    min(h1, u)): the aggregate between two neighbouring peaks of a strong triangular
+    partition, the left term falling, the right one rising, clipped at their levels.
+    The polyline's vertices are known in closed form (docs/fuzzy.md, the grid path); the
+    moment is taken about the middle so that mirrored cells cancel exactly."""
+    mirror = h1 > h0
+    if mirror:  # solve for the higher level on the left, then reflect u -> 1 - u
+        h0, h1 = h1, h0
+    # s = u - 1/2 along the cell
+    area, moment = _segment(-0.5, h0, 0.5 - h0, h0)  # the left term's plateau
+    if h1 <= 0.5:  # falls to the right one's plateau
+        knot = 0.5 - h1
+        a, m = _segment(0.5 - h0, h0, knot, h1)
+    else:  # falls to where the two lines cross, then rises to the right one's plateau
+        knot = h1 - 0.5
+        a, m = _segment(0.5 - h0, h0, 0.0, 0.5)
+        area += a
+        moment += m
+        a, m = _segment(0.0, 0.5, knot, h1)
+    area += a
+    moment += m
+    a, m = _segment(knot, h1, 0.5, h1)
+    area += a
+    moment += m
+    return area, -moment if mirror else moment
+
+
+@_inline
+def _grid_row(xv, g_peaks, g_n, g_stride, g_start, g_rules, q_peaks, q_n, q_pos, r_conn, r_weight,
+              cr_start, c_out, c_term, defaults, gk, gmu, lev, out, b):  # fmt: skip
+    """The grid path for one row: every input a strong triangular partition, the rules
+    (any number per cell) a complete or partial grid over them, every output a strong
+    triangular partition with min implication, max aggregation and centroid. At most
+    two terms per input are active, so only the 2^n rules of the input cell fire, and
+    each output's aggregate is integrated interval by interval in closed form
+    (:func:`_cell`). Returns False, having written nothing, when an input lies outside
+    its partition (the general path serves)."""
+    n_in = xv.shape[0]
+    for v in range(n_in):
+        x = xv[v]
+        n = g_n[v]
+        if not (g_peaks[v, 0] <= x <= g_peaks[v, n - 1]):
+            return False
+        k = 0
+        while k < n - 2 and x > g_peaks[v, k + 1]:
+            k += 1
+        lo = g_peaks[v, k]
+        gk[v] = k
+        gmu[v] = (x - lo) / (g_peaks[v, k + 1] - lo)  # membership of the upper term
+    n_out = q_n.shape[0]
+    for o in range(n_out):
+        for t in range(q_n[o]):
+            lev[o, t] = 0.0
+    for corner in range(1 << n_in):
+        idx = 0
+        d_min = 1.0
+        d_prod = 1.0
+        for v in range(n_in):
+            upper = (corner >> v) & 1
+            idx += (gk[v] + upper) * g_stride[v]
+            y = gmu[v] if upper else 1.0 - gmu[v]
+            d_min = min(d_min, y)
+            d_prod *= y
+        if d_min <= 0.0:  # a term at zero: no rule of this cell fires
+            continue
+        for q in range(g_start[idx], g_start[idx + 1]):
+            r = g_rules[q]
+            d = r_weight[r] * (d_min if r_conn[r] == AND_MIN else d_prod)
+            for c in range(cr_start[r], cr_start[r + 1]):
+                o = c_out[c]
+                t = q_pos[o, c_term[c]]
+                if d > lev[o, t]:
+                    lev[o, t] = d
+    for o in range(n_out):
+        area = 0.0
+        moment = 0.0
+        for t in range(q_n[o] - 1):
+            h0 = lev[o, t]
+            h1 = lev[o, t + 1]
+            if h0 == 0.0 and h1 == 0.0:
+                continue
+            p0 = q_peaks[o, t]
+            p1 = q_peaks[o, t + 1]
+            w = p1 - p0
+            a, m = _cell(h0, h1)
+            area += w * a
+            moment += w * (0.5 * (p0 + p1) * a + w * m)
+        out[b, o] = moment / area if area > 0.0 else defaults[o]
+    return True
+
+
 def _fast_eval(
     x,
     clamp,
@@ -323,6 +423,15 @@ def _fast_eval(
     an,
     ts_coef,
     defaults,
+    g_on,
+    g_peaks,
+    g_n,
+    g_stride,
+    g_start,
+    g_rules,
+    q_peaks,
+    q_n,
+    q_pos,
     cmax,
     nchunks,
     out,
@@ -335,6 +444,9 @@ def _fast_eval(
     Sparse rules (AND rules whose first proposition has no hedge, and whose consequents
     have none) are skipped as soon as a factor is zero: they cannot contribute. All other
     rules contribute whatever their degree, as in fuzzylite.
+
+    Engines on strong triangular partitions take the grid path (:func:`_grid_row`,
+    ``g_on``): the same result in a fraction of the work.
     """
     nb_ = x.shape[0]
     n_in = x.shape[1]
@@ -360,6 +472,8 @@ def _fast_eval(
         pb = np.empty(n_cons + tmax)
         ex = np.empty(cmax * bp.shape[1])
         ef = np.empty(cmax * bp.shape[1])
+        gk = np.empty(n_in, dtype=np.int64)
+        gmu = np.empty(n_in)
         for b in range(ch * chunk, min(nb_, (ch + 1) * chunk)):
             finite = True
             for v in range(n_in):
@@ -368,6 +482,11 @@ def _fast_eval(
                 if clamp[v]:
                     xi = min(max(xi, in_lo[v]), in_hi[v])
                 xv[v] = xi
+            grid = finite and g_on[0] == 1
+            if grid and _grid_row(xv, g_peaks, g_n, g_stride, g_start, g_rules, q_peaks, q_n,
+                                  q_pos, r_conn, r_weight, cr_start, c_out, c_term, defaults,
+                                  gk, gmu, lev, out, b):  # fmt: skip
+                continue
             for g in range(n_it):
                 mu[g] = pl_membership(
                     xv[it_var[g]], it_x, it_y, g, it_n[g], it_left[g], it_right[g]

@@ -8,6 +8,7 @@ every output is either exact-defuzzified Mamdani or Takagi-Sugeno. Otherwise
 
 from __future__ import annotations
 
+import itertools
 from typing import TYPE_CHECKING
 
 import numba
@@ -63,8 +64,89 @@ def _rule_connective(rule, block):
     return _AND.get(block.conjunction, K.AND_MIN if not ops else None)
 
 
-def build_plan(engine: Engine) -> Plan | None:
-    """Arrays for the compiled kernel, or ``None`` when the engine does not qualify."""
+def _partition(var) -> tuple[np.ndarray, np.ndarray] | None:
+    """``(peaks, position)`` when the variable's terms are unit triangles forming a strong
+    partition (each term's feet at its neighbours' peaks, half triangles at the two ends:
+    memberships sum to one between the outer peaks); ``position[t]`` is term t's place
+    in the ascending order of peaks. ``None`` otherwise."""
+    terms = list(var.terms.values())
+    if len(terms) < 2 or any(t.kind != "Triangle" or t.height != 1.0 for t in terms):
+        return None
+    order = sorted(range(len(terms)), key=lambda t: terms[t].params[1])
+    peaks = [terms[t].params[1] for t in order]
+    n = len(peaks)
+    if any(b <= a for a, b in itertools.pairwise(peaks)):
+        return None
+    for k, t in enumerate(order):
+        left, _, right = terms[t].params
+        if left != peaks[max(k - 1, 0)] or right != peaks[min(k + 1, n - 1)]:
+            return None
+    position = np.empty(n, dtype=np.int64)
+    position[order] = np.arange(n)
+    return np.array(peaks), position
+
+
+def _grid(engine: Engine, rules, r_conn, o_kind, o_agg, o_impl, o_method) -> dict:
+    """The grid path's arrays (``g_on`` 1 when the engine qualifies, see
+    :func:`._kernels._grid_row`): every input and output a strong triangular partition,
+    every rule an AND of one unhedged term of each input with unhedged consequents,
+    and Mamdani outputs with min implication, max
+    aggregation and centroid."""
+    ins = [_partition(v) for v in engine.inputs]
+    outs = [_partition(o) for o in engine.outputs]
+    ok = (
+        all(p is not None for p in ins + outs)
+        and all(c in (K.AND_MIN, K.AND_PROD) for c in r_conn)
+        and all(k == 0 for k in o_kind)
+        and all(a == K.AGG_MAX for a in o_agg)
+        and all(i == K.IMPL_MIN for i in o_impl)
+        and all(m == K.CENTROID for m in o_method)
+    )
+    n_in, n_out = len(ins), len(outs)
+    sizes = [len(p[0]) if p else 1 for p in ins]
+    stride = np.cumprod([1, *sizes[:-1]]).astype(np.int64)
+    cells = []  # (cell, rule): a cell may hold several rules (one table per output)
+    names = [v.name for v in engine.inputs]
+    for r, (rule, _b) in enumerate(rules if ok else []):
+        props = rule.propositions()
+        if (
+            sorted(p.variable for p in props) != sorted(names)
+            or any(p.hedges or not p.term for p in props)
+            or any(c.hedges for c in rule.consequents)
+        ):
+            ok = False
+            break
+        idx = 0
+        for p in props:
+            v = names.index(p.variable)
+            idx += int(ins[v][1][list(engine.inputs[v].terms).index(p.term)]) * stride[v]
+        cells.append((idx, r))
+    cells.sort()
+    g_start = np.searchsorted([c for c, _ in cells], np.arange(int(np.prod(sizes)) + 1))
+    pmax = max([len(p[0]) for p in ins + outs if p] + [2])
+    g_peaks, q_peaks = np.zeros((n_in, pmax)), np.zeros((n_out, pmax))
+    q_pos = np.zeros((n_out, pmax), dtype=np.int64)
+    for v, p in enumerate(ins if ok else []):
+        g_peaks[v, : len(p[0])] = p[0]
+    for o, p in enumerate(outs if ok else []):
+        q_peaks[o, : len(p[0])] = p[0]
+        q_pos[o, : len(p[1])] = p[1]
+    return dict(
+        g_on=np.array([1 if ok else 0], dtype=np.int64),
+        g_peaks=g_peaks,
+        g_n=np.array(sizes, dtype=np.int64),
+        g_stride=stride,
+        g_start=np.asarray(g_start, dtype=np.int64),
+        g_rules=np.array([r for _, r in cells] + [0], dtype=np.int64),
+        q_peaks=q_peaks,
+        q_n=np.array([len(p[0]) if p else 1 for p in outs], dtype=np.int64),
+        q_pos=q_pos,
+    )
+
+
+def build_plan(engine: Engine, grid: bool = True) -> Plan | None:
+    """Arrays for the compiled kernel, or ``None`` when the engine does not qualify.
+    ``grid=False`` keeps qualifying engines off the grid path (for checks)."""
     if not all(v.enabled for v in engine.inputs + engine.outputs):
         return None
     # input terms
@@ -220,4 +302,7 @@ def build_plan(engine: Engine) -> Plan | None:
         # lock_previous comes before the default (fuzzylite's order): left to the engine
         defaults=np.array([np.nan if o.lock_previous else o.default for o in engine.outputs]),
     )
+    args.update(_grid(engine, rules, r_conn, args["o_kind"], o_agg, o_impl, args["o_method"]))
+    if not grid:
+        args["g_on"][0] = 0
     return Plan(args, n_out, cmax)
