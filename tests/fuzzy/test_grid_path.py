@@ -150,6 +150,6 @@ def test_cell_integrals_against_quadrature():
     levels = [*rng.uniform(0, 1, (40, 2)), (0.5, 0.5), (1, 0), (0, 1), (1, 1), (0.3, 0.0)]
     for h0, h1 in levels:
         f = np.maximum(np.minimum(h0, 1 - u), np.minimum(h1, u))
-        area, moment = _cell(float(h0), float(h1))
-        assert area == pytest.approx(np.trapezoid(f, u), abs=1e-9)
-        assert moment == pytest.approx(np.trapezoid((u - 0.5) * f, u), abs=1e-9)
+        area, moment = _cell(float(h0), float(h1))  # scaled by 2 and 6
+        assert area / 2 == pytest.approx(np.trapezoid(f, u), abs=1e-9)
+        assert moment / 6 == pytest.approx(np.trapezoid((u - 0.5) * f, u), abs=1e-9)

@@ -18,8 +18,8 @@ import numpy as np
 from ..fuzzy._kernels import fast_eval_serial
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-# inlined at numba level: passing the engines' plans (tuples of arrays) through a call
-# costs a reference count per array, per call
+# inlined at numba level: passing arrays through a call costs a reference count per
+# array, per call
 _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # ACC state, per row: the two PIDs (integral, filtered measurement, its rate, primed),

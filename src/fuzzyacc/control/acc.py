@@ -77,13 +77,16 @@ class ACC:
         n = settings.gain_table
         tables = (self.cc.table(n), self.fc.table(n)) if n and fuzzy else (_NO_TABLE, _NO_TABLE)
         self.plans = (
-            self.cc.engine.plan._argv,
+            self.cc.engine.plan.packed,
             self.cc.engine.plan.cmax,
-            self.fc.engine.plan._argv,
+            self.fc.engine.plan.packed,
             self.fc.engine.plan.cmax,
             *tables,
         )
         self._scratch = K.scratch(b)
+        # one call from Python per step for the whole batch, in which every argument
+        # counts (about 0.1 µs an array to unbox): the fixed ones gathered once
+        self._fixed = (self.A, self.R, self.G, self.Kc, *self.plans, 0, b)
 
     @property
     def set_speed(self) -> np.ndarray:
@@ -108,11 +111,9 @@ class ACC:
         """Desired acceleration (m/s²) from the radar (m, m/s; range -1: no target) and
         the host's speed (m/s) and acceleration (m/s²)."""
         b = self.A.shape[0]
-        rng, rate, v, a = (_row(x, b) for x in (radar_range, range_rate, speed, acceleration))
         out = np.empty(b)
-        K.step_rows(
-            self.A, self.R, self.G, self.Kc, *self.plans, 0, b, rng, rate, v, a, *self._scratch, out
-        )
+        K.step_rows(*self._fixed, _row(radar_range, b), _row(range_rate, b), _row(speed, b),
+                    _row(acceleration, b), *self._scratch, out)  # fmt: skip
         return out
 
 
@@ -122,9 +123,12 @@ _NO_TABLE = np.zeros((2, 2, 3))
 def _row(x, b: int) -> np.ndarray:
     """``x`` as a contiguous float array (b,), broadcast if need be; an array that
     already is one passes as it is (a loop stepping the ACC pays no copy)."""
-    if type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (b,) and x.flags.c_contiguous:
+    if type(x) is np.ndarray and x.dtype is _F64 and x.shape == (b,) and x.strides == (8,):
         return x
     return np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (b,)))
+
+
+_F64 = np.dtype(np.float64)
 
 
 def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:

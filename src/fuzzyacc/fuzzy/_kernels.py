@@ -291,18 +291,20 @@ def _hedged(y, hedges, r, p):
 
 @_inline
 def _segment(u0, f0, u1, f1):
-    """Area and first moment of the straight segment (u0, f0)-(u1, f1)."""
+    """Twice the area and six times the first moment of the straight segment
+    (u0, f0)-(u1, f1): scaled so that no division is left in the sums."""
     du = u1 - u0
-    return 0.5 * du * (f0 + f1), du * (f0 * (2.0 * u0 + u1) + f1 * (u0 + 2.0 * u1)) / 6.0
+    return du * (f0 + f1), du * (f0 * (2.0 * u0 + u1) + f1 * (u0 + 2.0 * u1))
 
 
 @_inline
 def _cell(h0, h1):
-    """Area and first moment about u = 1/2, over u in [0, 1], of max(min(h0, 1 - u),
-    min(h1, u)): the aggregate between two neighbouring peaks of a strong triangular
-    partition, the left term falling, the right one rising, clipped at their levels.
-    The polyline's vertices are known in closed form (docs/fuzzy.md, the grid path); the
-    moment is taken about the middle so that mirrored cells cancel exactly."""
+    """Twice the area and six times the first moment about u = 1/2, over u in [0, 1],
+    of max(min(h0, 1 - u), min(h1, u)): the aggregate between two neighbouring peaks of a
+    strong triangular partition, the left term falling, the right one rising, clipped at
+    their levels. The polyline's vertices are known in closed form (docs/fuzzy.md, the
+    grid path); the moment is taken about the middle so that mirrored cells cancel
+    exactly."""
     mirror = h1 > h0
     if mirror:  # solve for the higher level on the left, then reflect u -> 1 - u
         h0, h1 = h1, h0
@@ -326,116 +328,161 @@ def _cell(h0, h1):
 
 
 @_inline
-def _grid_row(xv, g_peaks, g_n, g_stride, g_start, g_rules, q_peaks, q_n, q_pos, r_conn, r_weight,
-              cr_start, c_out, c_term, defaults, gk, gmu, lev, out, b):  # fmt: skip
-    """The grid path for one row: every input a strong triangular partition, the rules
-    (any number per cell) a complete or partial grid over them, every output a strong
-    triangular partition with min implication, max aggregation and centroid. At most
-    two terms per input are active, so only the 2^n rules of the input cell fire, and
-    each output's aggregate is integrated interval by interval in closed form
-    (:func:`_cell`). Returns False, having written nothing, when an input lies outside
-    its partition (the general path serves)."""
-    n_in = xv.shape[0]
-    for v in range(n_in):
-        x = xv[v]
-        n = g_n[v]
-        if not (g_peaks[v, 0] <= x <= g_peaks[v, n - 1]):
-            return False
-        k = 0
-        while k < n - 2 and x > g_peaks[v, k + 1]:
-            k += 1
-        lo = g_peaks[v, k]
-        gk[v] = k
-        gmu[v] = (x - lo) / (g_peaks[v, k + 1] - lo)  # membership of the upper term
+def _grid_rows(x, lo, hi, clamp, in_lo, in_hi, g_peaks, g_n, g_stride, g_start, g_rules,
+               q_peaks, q_n, q_pos, r_conn, r_weight, cr_start, c_out, c_term, defaults, out,
+               todo):  # fmt: skip
+    """The grid path for rows ``lo:hi``: every input a strong triangular partition, the
+    rules (any number per cell) a complete or partial grid over them, every output a
+    strong triangular partition with min implication, max aggregation and centroid. At
+    most two terms per input are active, so only the 2^n rules of the input cell fire,
+    and each output's aggregate is integrated interval by interval in closed form
+    (:func:`_cell`). A row with an input outside its partition, or not finite, is left
+    to the general path: ``todo[b - lo]`` True; returns how many. One call per chunk,
+    not per row: every array passed through a call costs its reference counting."""
+    n_in = x.shape[1]
     n_out = q_n.shape[0]
-    for o in range(n_out):
-        for t in range(q_n[o]):
-            lev[o, t] = 0.0
-    for corner in range(1 << n_in):
-        idx = 0
-        d_min = 1.0
-        d_prod = 1.0
+    gk = np.empty(n_in, dtype=np.int64)
+    gmu = np.empty(n_in)
+    lev = np.empty((n_out, q_pos.shape[1]))
+    left = 0
+    for b in range(lo, hi):
+        inside = True
         for v in range(n_in):
-            upper = (corner >> v) & 1
-            idx += (gk[v] + upper) * g_stride[v]
-            y = gmu[v] if upper else 1.0 - gmu[v]
-            d_min = min(d_min, y)
-            d_prod *= y
-        if d_min <= 0.0:  # a term at zero: no rule of this cell fires
+            xi = x[b, v]
+            if clamp[v]:
+                xi = min(max(xi, in_lo[v]), in_hi[v])
+            n = g_n[v]
+            if not (math.isfinite(x[b, v]) and g_peaks[v, 0] <= xi <= g_peaks[v, n - 1]):
+                inside = False
+                break
+            k = 0
+            while k < n - 2 and xi > g_peaks[v, k + 1]:
+                k += 1
+            p = g_peaks[v, k]
+            gk[v] = k
+            gmu[v] = (xi - p) / (g_peaks[v, k + 1] - p)  # membership of the upper term
+        todo[b - lo] = not inside
+        if not inside:
+            left += 1
             continue
-        for q in range(g_start[idx], g_start[idx + 1]):
-            r = g_rules[q]
-            d = r_weight[r] * (d_min if r_conn[r] == AND_MIN else d_prod)
-            for c in range(cr_start[r], cr_start[r + 1]):
-                o = c_out[c]
-                t = q_pos[o, c_term[c]]
-                if d > lev[o, t]:
-                    lev[o, t] = d
-    for o in range(n_out):
-        area = 0.0
-        moment = 0.0
-        for t in range(q_n[o] - 1):
-            h0 = lev[o, t]
-            h1 = lev[o, t + 1]
-            if h0 == 0.0 and h1 == 0.0:
+        for o in range(n_out):
+            for t in range(q_n[o]):
+                lev[o, t] = 0.0
+        for corner in range(1 << n_in):
+            idx = 0
+            d_min = 1.0
+            d_prod = 1.0
+            for v in range(n_in):
+                upper = (corner >> v) & 1
+                idx += (gk[v] + upper) * g_stride[v]
+                y = gmu[v] if upper else 1.0 - gmu[v]
+                d_min = min(d_min, y)
+                d_prod *= y
+            if d_min <= 0.0:  # a term at zero: no rule of this cell fires
                 continue
-            p0 = q_peaks[o, t]
-            p1 = q_peaks[o, t + 1]
-            w = p1 - p0
-            a, m = _cell(h0, h1)
-            area += w * a
-            moment += w * (0.5 * (p0 + p1) * a + w * m)
-        out[b, o] = moment / area if area > 0.0 else defaults[o]
-    return True
+            for q in range(g_start[idx], g_start[idx + 1]):
+                r = g_rules[q]
+                d = r_weight[r] * (d_min if r_conn[r] == AND_MIN else d_prod)
+                for c in range(cr_start[r], cr_start[r + 1]):
+                    o = c_out[c]
+                    t = q_pos[o, c_term[c]]
+                    if d > lev[o, t]:
+                        lev[o, t] = d
+        for o in range(n_out):
+            # centroid = (sum w mid a + sum w^2 m) / sum w a with a, m a cell's area and
+            # moment; _cell gives 2 a and 6 m, whence the 1/3
+            area = 0.0
+            about_mids = 0.0
+            within = 0.0
+            for t in range(q_n[o] - 1):
+                h0 = lev[o, t]
+                h1 = lev[o, t + 1]
+                if h0 == 0.0 and h1 == 0.0:
+                    continue
+                p0 = q_peaks[o, t]
+                p1 = q_peaks[o, t + 1]
+                w = p1 - p0
+                a, m = _cell(h0, h1)
+                area += w * a
+                about_mids += w * (0.5 * (p0 + p1)) * a
+                within += w * w * m
+            out[b, o] = (about_mids + within / 3.0) / area if area > 0.0 else defaults[o]
+    return left
 
 
-def _fast_eval(
-    x,
-    clamp,
-    in_lo,
-    in_hi,
-    it_var,
-    it_x,
-    it_y,
-    it_n,
-    it_left,
-    it_right,
-    r_term,
-    r_hedge,
-    r_conn,
-    r_weight,
-    r_sparse,
-    cr_start,
-    c_out,
-    c_term,
-    c_hedge,
-    o_kind,
-    o_impl,
-    o_agg,
-    o_method,
-    o_nterms,
-    bp,
-    nbp,
-    la,
-    lb,
-    act,
-    aidx,
-    an,
-    ts_coef,
-    defaults,
-    g_on,
-    g_peaks,
-    g_n,
-    g_stride,
-    g_start,
-    g_rules,
-    q_peaks,
-    q_n,
-    q_pos,
-    cmax,
-    nchunks,
-    out,
-):
+# -- the plan's arrays packed into three buffers (floats, integers, flags) ---------------
+# Passing 41 arrays from Python costs about 0.1 µs each in unboxing; three buffers and
+# their layout cost a tenth of that, and the views are rebuilt here. The order and kind
+# of each array are those of :data:`._plan.FIELDS` (a test checks the round trip).
+@_inline
+def _view1(buf, meta, k):
+    o = meta[k, 0]
+    return buf[o : o + meta[k, 1]]
+
+
+@_inline
+def _view2(buf, meta, k):
+    o = meta[k, 0]
+    return buf[o : o + meta[k, 1] * meta[k, 2]].reshape((meta[k, 1], meta[k, 2]))
+
+
+@_inline
+def _view3(buf, meta, k):
+    o = meta[k, 0]
+    n = meta[k, 1] * meta[k, 2] * meta[k, 3]
+    return buf[o : o + n].reshape((meta[k, 1], meta[k, 2], meta[k, 3]))
+
+
+@_inline
+def unpack(fb, ib, bb, meta):
+    """The plan's arrays, in the order of :data:`._plan.FIELDS`, as views of
+    the packed buffers."""
+    return (
+        _view1(bb, meta, 0),
+        _view1(fb, meta, 1),
+        _view1(fb, meta, 2),
+        _view1(ib, meta, 3),
+        _view2(fb, meta, 4),
+        _view2(fb, meta, 5),
+        _view1(ib, meta, 6),
+        _view1(fb, meta, 7),
+        _view1(fb, meta, 8),
+        _view2(ib, meta, 9),
+        _view3(ib, meta, 10),
+        _view1(ib, meta, 11),
+        _view1(fb, meta, 12),
+        _view1(bb, meta, 13),
+        _view1(ib, meta, 14),
+        _view1(ib, meta, 15),
+        _view1(ib, meta, 16),
+        _view3(ib, meta, 17),
+        _view1(ib, meta, 18),
+        _view1(ib, meta, 19),
+        _view1(ib, meta, 20),
+        _view1(ib, meta, 21),
+        _view1(ib, meta, 22),
+        _view2(fb, meta, 23),
+        _view1(ib, meta, 24),
+        _view3(fb, meta, 25),
+        _view3(fb, meta, 26),
+        _view3(bb, meta, 27),
+        _view3(ib, meta, 28),
+        _view2(ib, meta, 29),
+        _view3(fb, meta, 30),
+        _view1(fb, meta, 31),
+        _view1(ib, meta, 32),
+        _view2(fb, meta, 33),
+        _view1(ib, meta, 34),
+        _view1(ib, meta, 35),
+        _view1(ib, meta, 36),
+        _view1(ib, meta, 37),
+        _view2(fb, meta, 38),
+        _view1(ib, meta, 39),
+        _view2(ib, meta, 40),
+    )
+
+
+def _fast_eval(x, fb, ib, bb, meta, cmax, nchunks, out):
     """Whole-engine evaluation for flat rule bases with piecewise-linear inputs.
 
     Outputs no rule fired for take ``defaults`` (NaN for none). Returns the number of rows
@@ -445,9 +492,52 @@ def _fast_eval(
     have none) are skipped as soon as a factor is zero: they cannot contribute. All other
     rules contribute whatever their degree, as in fuzzylite.
 
-    Engines on strong triangular partitions take the grid path (:func:`_grid_row`,
+    Engines on strong triangular partitions take the grid path (:func:`_grid_rows`,
     ``g_on``): the same result in a fraction of the work.
     """
+    (
+        clamp,
+        in_lo,
+        in_hi,
+        it_var,
+        it_x,
+        it_y,
+        it_n,
+        it_left,
+        it_right,
+        r_term,
+        r_hedge,
+        r_conn,
+        r_weight,
+        r_sparse,
+        cr_start,
+        c_out,
+        c_term,
+        c_hedge,
+        o_kind,
+        o_impl,
+        o_agg,
+        o_method,
+        o_nterms,
+        bp,
+        nbp,
+        la,
+        lb,
+        act,
+        aidx,
+        an,
+        ts_coef,
+        defaults,
+        g_on,
+        g_peaks,
+        g_n,
+        g_stride,
+        g_start,
+        g_rules,
+        q_peaks,
+        q_n,
+        q_pos,
+    ) = unpack(fb, ib, bb, meta)
     nb_ = x.shape[0]
     n_in = x.shape[1]
     n_it = it_var.shape[0]
@@ -459,8 +549,18 @@ def _fast_eval(
     chunk = (nb_ + nchunks - 1) // nchunks
     bad = 0
     for ch in nb.prange(nchunks):
-        mu = np.empty(n_it)
+        lo = ch * chunk
+        hi = min(nb_, (ch + 1) * chunk)
+        todo = np.ones(max(hi - lo, 0), dtype=np.bool_)
+        left = hi - lo
+        if g_on[0] == 1:
+            left = _grid_rows(x, lo, hi, clamp, in_lo, in_hi, g_peaks, g_n, g_stride, g_start,
+                              g_rules, q_peaks, q_n, q_pos, r_conn, r_weight, cr_start, c_out,
+                              c_term, defaults, out, todo)  # fmt: skip
+        if left <= 0:
+            continue
         xv = np.empty(n_in)
+        mu = np.empty(n_it)
         fired = np.empty(n_rules, dtype=np.int64)
         fdeg = np.empty(n_rules)
         lev = np.empty((n_out, n_cons + tmax))
@@ -472,9 +572,9 @@ def _fast_eval(
         pb = np.empty(n_cons + tmax)
         ex = np.empty(cmax * bp.shape[1])
         ef = np.empty(cmax * bp.shape[1])
-        gk = np.empty(n_in, dtype=np.int64)
-        gmu = np.empty(n_in)
-        for b in range(ch * chunk, min(nb_, (ch + 1) * chunk)):
+        for b in range(lo, hi):
+            if not todo[b - lo]:
+                continue
             finite = True
             for v in range(n_in):
                 xi = x[b, v]
@@ -482,11 +582,6 @@ def _fast_eval(
                 if clamp[v]:
                     xi = min(max(xi, in_lo[v]), in_hi[v])
                 xv[v] = xi
-            grid = finite and g_on[0] == 1
-            if grid and _grid_row(xv, g_peaks, g_n, g_stride, g_start, g_rules, q_peaks, q_n,
-                                  q_pos, r_conn, r_weight, cr_start, c_out, c_term, defaults,
-                                  gk, gmu, lev, out, b):  # fmt: skip
-                continue
             for g in range(n_it):
                 mu[g] = pl_membership(
                     xv[it_var[g]], it_x, it_y, g, it_n[g], it_left[g], it_right[g]

@@ -34,14 +34,52 @@ _HEDGE = {
 _PARALLEL_FROM = 4096  # batch size from which the multi-threaded kernel pays
 
 
+# the plan's arrays in the kernel's order, and each one's kind: f(loat), i(nteger) or
+# b(oolean) and its number of dimensions (:func:`._kernels.unpack` reads them so)
+FIELDS = (
+    ("clamp", "b1"), ("in_lo", "f1"), ("in_hi", "f1"), ("it_var", "i1"), ("it_x", "f2"),
+    ("it_y", "f2"), ("it_n", "i1"), ("it_left", "f1"), ("it_right", "f1"), ("r_term", "i2"),
+    ("r_hedge", "i3"), ("r_conn", "i1"), ("r_weight", "f1"), ("r_sparse", "b1"),
+    ("cr_start", "i1"), ("c_out", "i1"), ("c_term", "i1"), ("c_hedge", "i3"),
+    ("o_kind", "i1"), ("o_impl", "i1"), ("o_agg", "i1"), ("o_method", "i1"),
+    ("o_nterms", "i1"), ("bp", "f2"), ("nbp", "i1"), ("la", "f3"), ("lb", "f3"),
+    ("act", "b3"), ("aidx", "i3"), ("an", "i2"), ("ts_coef", "f3"), ("defaults", "f1"),
+    ("g_on", "i1"), ("g_peaks", "f2"), ("g_n", "i1"), ("g_stride", "i1"), ("g_start", "i1"),
+    ("g_rules", "i1"), ("q_peaks", "f2"), ("q_n", "i1"), ("q_pos", "i2"),
+)  # fmt: skip
+_DTYPES = {"f": np.float64, "i": np.int64, "b": np.bool_}
+
+
+def pack(args: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(floats, integers, flags, layout)``: the arrays of ``args`` end to end in one
+    buffer per kind, and per field its offset and shape (layout rows, in FIELDS order)."""
+    parts = {k: [] for k in _DTYPES}
+    size = dict.fromkeys(_DTYPES, 0)
+    layout = np.ones((len(FIELDS), 4), dtype=np.int64)
+    for k, (name, kind) in enumerate(FIELDS):
+        a = np.asarray(args[name], dtype=_DTYPES[kind[0]])
+        if a.ndim != int(kind[1]):
+            raise ValueError(f"plan field {name}: {a.ndim} dimensions, {kind} expected")
+        layout[k, 0] = size[kind[0]]
+        layout[k, 1 : 1 + a.ndim] = a.shape
+        parts[kind[0]].append(a.ravel())
+        size[kind[0]] += a.size
+    bufs = [
+        np.ascontiguousarray(np.concatenate(parts[k]) if parts[k] else np.zeros(0, _DTYPES[k]))
+        for k in _DTYPES
+    ]
+    return (*bufs, layout)
+
+
 class Plan:
-    """The engine as arrays; ``run(x)`` evaluates a batch ``(B, n_inputs)``."""
+    """The engine as arrays; ``run(x)`` evaluates a batch ``(B, n_inputs)``. ``packed``
+    holds them for the kernels (:func:`pack`)."""
 
     def __init__(self, args: dict, n_out: int, cmax: int):
         self.args = args
         self.n_out = n_out
         self.cmax = cmax
-        self._argv = tuple(args.values())
+        self.packed = pack(args)
 
     def run(self, x: np.ndarray) -> tuple[np.ndarray, int]:
         """Outputs (defaults applied) and the number of rows with a non-finite input."""
@@ -49,9 +87,9 @@ class Plan:
         out = np.empty((x.shape[0], self.n_out))
         if x.shape[0] >= _PARALLEL_FROM:
             nchunks = min(x.shape[0], 8 * numba.get_num_threads())
-            bad = K.fast_eval_parallel(x, *self._argv, self.cmax, nchunks, out)
+            bad = K.fast_eval_parallel(x, *self.packed, self.cmax, nchunks, out)
         else:
-            bad = K.fast_eval_serial(x, *self._argv, self.cmax, 1, out)
+            bad = K.fast_eval_serial(x, *self.packed, self.cmax, 1, out)
         return out, bad
 
 
