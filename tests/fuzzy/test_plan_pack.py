@@ -11,11 +11,23 @@ from fuzzyacc.fuzzy._plan import FIELDS, build_plan, pack
 from fuzzyacc.fuzzy.io import builtin_engine
 
 
+def _unpacked_names(func, call):
+    source = inspect.getsource(func).split(f") = {call}(")[0]
+    names = source[source.rindex("(") + 1 :].replace("\n", " ").split(",")
+    return [n.strip().lstrip("_") for n in names if n.strip()]
+
+
 def test_fields_follow_the_kernel():
-    source = inspect.getsource(K._fast_eval)
-    unpacked = source.split(") = unpack(")[0].split("(\n", 2)[-1]
-    names = [n.strip().rstrip(",") for n in unpacked.splitlines() if n.strip()]
-    assert names == [f for f, _ in FIELDS]
+    assert _unpacked_names(K._general_rows, "unpack") == [f for f, _ in FIELDS]
+
+
+def test_the_grid_paths_fields_are_the_ones_it_names():
+    plan = build_plan(builtin_engine("cc-liu"))
+    names = _unpacked_names(K._fast_eval, "unpack_grid")
+    views = K.unpack_grid.py_func(*plan.packed)
+    assert len(names) == len(views)
+    for name, view in zip(names, views, strict=True):
+        np.testing.assert_array_equal(view, plan.args[name], err_msg=name)
 
 
 @pytest.mark.parametrize("name", ["fc-paper", "cc-liu"])

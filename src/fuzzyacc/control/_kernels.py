@@ -361,9 +361,11 @@ def track(A, G, b, rng, rate):
 
 
 @_inline
-def step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_table, lo, hi,
-              rng, rate, v, a, xcc, xfc, dkcc, dkfc, out):  # fmt: skip
-    """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``."""
+def step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table, fc_table,
+              lo, hi, rng, rate, v, a, xcc, xfc, dkcc, dkfc, out):  # fmt: skip
+    """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``.
+    The two engines' plans share the buffers ``fb, ib, bb`` (:func:`..fuzzy._plan.pack`),
+    each with its own layout."""
     for b in range(lo, hi):
         j = b - lo
         r, rr = track(A, G, b, rng[j], rate[j])
@@ -373,13 +375,25 @@ def step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_tabl
             table_lookup(cc_table, Kc, CC, xcc, dkcc, j)
             table_lookup(fc_table, Kc, FC, xfc, dkfc, j)
     elif G[G_FUZZY] > 0.5:
-        fast_eval_serial(xcc, *cc_plan, cc_cmax, 1, dkcc)
-        fast_eval_serial(xfc, *fc_plan, fc_cmax, 1, dkfc)
+        fast_eval_serial(xcc, fb, ib, bb, cc_meta, cc_cmax, 1, dkcc)
+        fast_eval_serial(xfc, fb, ib, bb, fc_meta, fc_cmax, 1, dkfc)
     for b in range(lo, hi):
         j = b - lo
         out[j] = finish(A, R, G, Kc, b, v[j], a[j], dkcc, dkfc, j)
 
 
+@_fn
+def step_batch(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table, fc_table,
+               rng, rate, v, a, out):  # fmt: skip
+    """One control step of the whole batch, from Python: :func:`step_rows` with its work
+    arrays made here (each array handed over from Python costs about 0.1 µs)."""
+    b = A.shape[0]
+    xcc, xfc, dkcc, dkfc = scratch(b)
+    step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table, fc_table,
+              0, b, rng, rate, v, a, xcc, xfc, dkcc, dkfc, out)  # fmt: skip
+
+
+@_inline
 def scratch(rows: int):
     """Work arrays of :func:`step_rows` for ``rows`` rows."""
     return (np.zeros((rows, 2)), np.zeros((rows, 2)), np.zeros((rows, 3)), np.zeros((rows, 3)))

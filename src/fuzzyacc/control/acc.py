@@ -18,6 +18,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from ..fuzzy._plan import pack_pair
 from . import _kernels as K
 from .fuzzy_pid import FuzzyPID
 from .safe_distance import SafeDistance
@@ -76,17 +77,12 @@ class ACC:
         self.A[:, K.A_TRK_R] = K.NO_TRACK
         n = settings.gain_table
         tables = (self.cc.table(n), self.fc.table(n)) if n and fuzzy else (_NO_TABLE, _NO_TABLE)
-        self.plans = (
-            self.cc.engine.plan.packed,
-            self.cc.engine.plan.cmax,
-            self.fc.engine.plan.packed,
-            self.fc.engine.plan.cmax,
-            *tables,
-        )
-        self._scratch = K.scratch(b)
+        cc, fc = self.cc.engine.plan, self.fc.engine.plan
+        fb, ib, bb, cc_meta, fc_meta = pack_pair(cc, fc)
+        self.plans = (fb, ib, bb, cc_meta, cc.cmax, fc_meta, fc.cmax, *tables)
         # one call from Python per step for the whole batch, in which every argument
         # counts (about 0.1 µs an array to unbox): the fixed ones gathered once
-        self._fixed = (self.A, self.R, self.G, self.Kc, *self.plans, 0, b)
+        self._fixed = (self.A, self.R, self.G, self.Kc, *self.plans)
 
     @property
     def set_speed(self) -> np.ndarray:
@@ -112,8 +108,8 @@ class ACC:
         the host's speed (m/s) and acceleration (m/s²)."""
         b = self.A.shape[0]
         out = np.empty(b)
-        K.step_rows(*self._fixed, _row(radar_range, b), _row(range_rate, b), _row(speed, b),
-                    _row(acceleration, b), *self._scratch, out)  # fmt: skip
+        K.step_batch(*self._fixed, _row(radar_range, b), _row(range_rate, b), _row(speed, b),
+                     _row(acceleration, b), out)  # fmt: skip
         return out
 
 

@@ -482,19 +482,36 @@ def unpack(fb, ib, bb, meta):
     )
 
 
-def _fast_eval(x, fb, ib, bb, meta, cmax, nchunks, out):
-    """Whole-engine evaluation for flat rule bases with piecewise-linear inputs.
+@_inline
+def unpack_grid(fb, ib, bb, meta):
+    """The fields the grid path reads (a few of :func:`unpack`'s): views cost a little
+    each, the grid path should not pay for the general one's."""
+    return (
+        _view1(bb, meta, 0),
+        _view1(fb, meta, 1),
+        _view1(fb, meta, 2),
+        _view1(ib, meta, 11),
+        _view1(fb, meta, 12),
+        _view1(ib, meta, 14),
+        _view1(ib, meta, 15),
+        _view1(ib, meta, 16),
+        _view1(fb, meta, 31),
+        _view1(ib, meta, 32),
+        _view2(fb, meta, 33),
+        _view1(ib, meta, 34),
+        _view1(ib, meta, 35),
+        _view1(ib, meta, 36),
+        _view1(ib, meta, 37),
+        _view2(fb, meta, 38),
+        _view1(ib, meta, 39),
+        _view2(ib, meta, 40),
+    )
 
-    Outputs no rule fired for take ``defaults`` (NaN for none). Returns the number of rows
-    with a NaN or infinite input (their outputs are meaningless; the caller raises).
 
-    Sparse rules (AND rules whose first proposition has no hedge, and whose consequents
-    have none) are skipped as soon as a factor is zero: they cannot contribute. All other
-    rules contribute whatever their degree, as in fuzzylite.
-
-    Engines on strong triangular partitions take the grid path (:func:`_grid_rows`,
-    ``g_on``): the same result in a fraction of the work.
-    """
+@_inline
+def _general_rows(x, lo, hi, todo, fb, ib, bb, meta, cmax, out):
+    """The general path for the rows ``lo:hi`` marked in ``todo``; returns how many of
+    them have a non-finite input."""
     (
         clamp,
         in_lo,
@@ -528,17 +545,16 @@ def _fast_eval(x, fb, ib, bb, meta, cmax, nchunks, out):
         an,
         ts_coef,
         defaults,
-        g_on,
-        g_peaks,
-        g_n,
-        g_stride,
-        g_start,
-        g_rules,
-        q_peaks,
-        q_n,
-        q_pos,
+        _g_on,
+        _g_peaks,
+        _g_n,
+        _g_stride,
+        _g_start,
+        _g_rules,
+        _q_peaks,
+        _q_n,
+        _q_pos,
     ) = unpack(fb, ib, bb, meta)
-    nb_ = x.shape[0]
     n_in = x.shape[1]
     n_it = it_var.shape[0]
     n_rules = r_term.shape[0]
@@ -546,135 +562,155 @@ def _fast_eval(x, fb, ib, bb, meta, cmax, nchunks, out):
     n_cons = c_out.shape[0]
     n_out = o_kind.shape[0]
     tmax = la.shape[2]
+    bad = 0
+    xv = np.empty(n_in)
+    mu = np.empty(n_it)
+    fired = np.empty(n_rules, dtype=np.int64)
+    fdeg = np.empty(n_rules)
+    lev = np.empty((n_out, n_cons + tmax))
+    trm = np.empty((n_out, n_cons + tmax), dtype=np.int64)
+    cnt = np.empty(n_out, dtype=np.int64)
+    cand = np.empty(cmax)
+    ph = np.empty(n_cons + tmax)
+    pa = np.empty(n_cons + tmax)
+    pb = np.empty(n_cons + tmax)
+    ex = np.empty(cmax * bp.shape[1])
+    ef = np.empty(cmax * bp.shape[1])
+    for b in range(lo, hi):
+        if not todo[b - lo]:
+            continue
+        finite = True
+        for v in range(n_in):
+            xi = x[b, v]
+            finite = finite and math.isfinite(xi)
+            if clamp[v]:
+                xi = min(max(xi, in_lo[v]), in_hi[v])
+            xv[v] = xi
+        for g in range(n_it):
+            mu[g] = pl_membership(xv[it_var[g]], it_x, it_y, g, it_n[g], it_left[g], it_right[g])
+        nf = 0
+        for r in range(n_rules):
+            sparse = r_sparse[r]
+            if sparse and mu[r_term[r, 0]] == 0.0:
+                continue
+            conn = r_conn[r]
+            d = -1.0
+            for p in range(n_props):
+                g = r_term[r, p]
+                if g == -1:
+                    continue
+                y = 1.0 if g == -2 else mu[g]
+                y = _hedged(y, r_hedge, r, p)
+                if d < 0.0:
+                    d = y
+                elif conn == AND_MIN:
+                    d = min(d, y)
+                elif conn == AND_PROD:
+                    d = d * y
+                elif conn == OR_MAX:
+                    d = max(d, y)
+                else:
+                    d = d + y - d * y
+                if d == 0.0 and sparse:
+                    break
+            if sparse and d == 0.0:
+                continue
+            fired[nf] = r
+            fdeg[nf] = r_weight[r] * d
+            nf += 1
+        for o in range(n_out):
+            cnt[o] = o_nterms[o] if (o_kind[o] == 1 or o_agg[o] == AGG_MAX) else 0
+            for t in range(o_nterms[o]):
+                lev[o, t] = 0.0
+                trm[o, t] = t
+        for i in range(nf):
+            r = fired[i]
+            for c in range(cr_start[r], cr_start[r + 1]):
+                o = c_out[c]
+                t = c_term[c]
+                y = _hedged(fdeg[i], c_hedge, c, 0)
+                if o_agg[o] == AGG_MAX:
+                    if y > lev[o, t]:
+                        lev[o, t] = y
+                elif o_kind[o] == 1:
+                    lev[o, t] += y
+                else:
+                    lev[o, cnt[o]] = y
+                    trm[o, cnt[o]] = t
+                    cnt[o] += 1
+        for o in range(n_out):
+            if o_kind[o] == 0:
+                n = envelope(
+                    lev,
+                    trm,
+                    o,
+                    cnt[o],
+                    bp,
+                    nbp[o],
+                    la,
+                    lb,
+                    act,
+                    aidx,
+                    an,
+                    o_impl[o],
+                    o_agg[o],
+                    cand,
+                    ph,
+                    pa,
+                    pb,
+                    ex,
+                    ef,
+                )
+                out[b, o] = polyline_defuzzify(ex, ef, n, o_method[o])
+                continue
+            num = 0.0
+            den = 0.0
+            for t in range(o_nterms[o]):
+                z = ts_coef[o, t, n_in]
+                for v in range(n_in):
+                    z += ts_coef[o, t, v] * xv[v]
+                num += lev[o, t] * z
+                den += lev[o, t]
+            out[b, o] = num / den if o_method[o] == WAVG else num
+        for o in range(n_out):
+            if out[b, o] != out[b, o]:  # NaN: no rule fired
+                out[b, o] = defaults[o]
+        if not finite:
+            bad += 1
+
+    return bad
+
+
+def _fast_eval(x, fb, ib, bb, meta, cmax, nchunks, out):
+    """Whole-engine evaluation for flat rule bases with piecewise-linear inputs.
+
+    Outputs no rule fired for take ``defaults`` (NaN for none). Returns the number of rows
+    with a NaN or infinite input (their outputs are meaningless; the caller raises).
+
+    Sparse rules (AND rules whose first proposition has no hedge, and whose consequents
+    have none) are skipped as soon as a factor is zero: they cannot contribute. All other
+    rules contribute whatever their degree, as in fuzzylite.
+
+    Engines on strong triangular partitions take the grid path (:func:`_grid_rows`,
+    ``g_on``): the same result in a fraction of the work.
+    """
+    (clamp, in_lo, in_hi, r_conn, r_weight, cr_start, c_out, c_term, defaults, g_on, g_peaks,
+     g_n, g_stride, g_start, g_rules, q_peaks, q_n,
+     q_pos) = unpack_grid(fb, ib, bb, meta)  # fmt: skip
+    nb_ = x.shape[0]
     chunk = (nb_ + nchunks - 1) // nchunks
     bad = 0
     for ch in nb.prange(nchunks):
         lo = ch * chunk
         hi = min(nb_, (ch + 1) * chunk)
         todo = np.ones(max(hi - lo, 0), dtype=np.bool_)
-        left = hi - lo
+        left = max(hi - lo, 0)
         if g_on[0] == 1:
             left = _grid_rows(x, lo, hi, clamp, in_lo, in_hi, g_peaks, g_n, g_stride, g_start,
                               g_rules, q_peaks, q_n, q_pos, r_conn, r_weight, cr_start, c_out,
                               c_term, defaults, out, todo)  # fmt: skip
-        if left <= 0:
-            continue
-        xv = np.empty(n_in)
-        mu = np.empty(n_it)
-        fired = np.empty(n_rules, dtype=np.int64)
-        fdeg = np.empty(n_rules)
-        lev = np.empty((n_out, n_cons + tmax))
-        trm = np.empty((n_out, n_cons + tmax), dtype=np.int64)
-        cnt = np.empty(n_out, dtype=np.int64)
-        cand = np.empty(cmax)
-        ph = np.empty(n_cons + tmax)
-        pa = np.empty(n_cons + tmax)
-        pb = np.empty(n_cons + tmax)
-        ex = np.empty(cmax * bp.shape[1])
-        ef = np.empty(cmax * bp.shape[1])
-        for b in range(lo, hi):
-            if not todo[b - lo]:
-                continue
-            finite = True
-            for v in range(n_in):
-                xi = x[b, v]
-                finite = finite and math.isfinite(xi)
-                if clamp[v]:
-                    xi = min(max(xi, in_lo[v]), in_hi[v])
-                xv[v] = xi
-            for g in range(n_it):
-                mu[g] = pl_membership(
-                    xv[it_var[g]], it_x, it_y, g, it_n[g], it_left[g], it_right[g]
-                )
-            nf = 0
-            for r in range(n_rules):
-                sparse = r_sparse[r]
-                if sparse and mu[r_term[r, 0]] == 0.0:
-                    continue
-                conn = r_conn[r]
-                d = -1.0
-                for p in range(n_props):
-                    g = r_term[r, p]
-                    if g == -1:
-                        continue
-                    y = 1.0 if g == -2 else mu[g]
-                    y = _hedged(y, r_hedge, r, p)
-                    if d < 0.0:
-                        d = y
-                    elif conn == AND_MIN:
-                        d = min(d, y)
-                    elif conn == AND_PROD:
-                        d = d * y
-                    elif conn == OR_MAX:
-                        d = max(d, y)
-                    else:
-                        d = d + y - d * y
-                    if d == 0.0 and sparse:
-                        break
-                if sparse and d == 0.0:
-                    continue
-                fired[nf] = r
-                fdeg[nf] = r_weight[r] * d
-                nf += 1
-            for o in range(n_out):
-                cnt[o] = o_nterms[o] if (o_kind[o] == 1 or o_agg[o] == AGG_MAX) else 0
-                for t in range(o_nterms[o]):
-                    lev[o, t] = 0.0
-                    trm[o, t] = t
-            for i in range(nf):
-                r = fired[i]
-                for c in range(cr_start[r], cr_start[r + 1]):
-                    o = c_out[c]
-                    t = c_term[c]
-                    y = _hedged(fdeg[i], c_hedge, c, 0)
-                    if o_agg[o] == AGG_MAX:
-                        if y > lev[o, t]:
-                            lev[o, t] = y
-                    elif o_kind[o] == 1:
-                        lev[o, t] += y
-                    else:
-                        lev[o, cnt[o]] = y
-                        trm[o, cnt[o]] = t
-                        cnt[o] += 1
-            for o in range(n_out):
-                if o_kind[o] == 0:
-                    n = envelope(
-                        lev,
-                        trm,
-                        o,
-                        cnt[o],
-                        bp,
-                        nbp[o],
-                        la,
-                        lb,
-                        act,
-                        aidx,
-                        an,
-                        o_impl[o],
-                        o_agg[o],
-                        cand,
-                        ph,
-                        pa,
-                        pb,
-                        ex,
-                        ef,
-                    )
-                    out[b, o] = polyline_defuzzify(ex, ef, n, o_method[o])
-                    continue
-                num = 0.0
-                den = 0.0
-                for t in range(o_nterms[o]):
-                    z = ts_coef[o, t, n_in]
-                    for v in range(n_in):
-                        z += ts_coef[o, t, v] * xv[v]
-                    num += lev[o, t] * z
-                    den += lev[o, t]
-                out[b, o] = num / den if o_method[o] == WAVG else num
-            for o in range(n_out):
-                if out[b, o] != out[b, o]:  # NaN: no rule fired
-                    out[b, o] = defaults[o]
-            if not finite:
-                bad += 1
+        nbad = _general_rows(x, lo, hi, todo, fb, ib, bb, meta, cmax, out) if left > 0 else 0
+        bad += nbad
     return bad
 
 

@@ -71,6 +71,18 @@ def pack(args: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return (*bufs, layout)
 
 
+def pack_pair(first: Plan, second: Plan):
+    """``(floats, integers, flags, layout_first, layout_second)``: two plans in shared
+    buffers, each with its own layout (fewer arrays to hand over from Python)."""
+    f1, i1, b1, m1 = first.packed
+    f2, i2, b2, m2 = second.packed
+    m2 = m2.copy()
+    shift = {"f": f1.size, "i": i1.size, "b": b1.size}
+    for k, (_, kind) in enumerate(FIELDS):
+        m2[k, 0] += shift[kind[0]]
+    return np.concatenate([f1, f2]), np.concatenate([i1, i2]), np.concatenate([b1, b2]), m1, m2
+
+
 class Plan:
     """The engine as arrays; ``run(x)`` evaluates a batch ``(B, n_inputs)``. ``packed``
     holds them for the kernels (:func:`pack`)."""

@@ -164,9 +164,9 @@ def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv
             P.plant_step(b, S, I, Q, O, th, pc, grade, adhesion, dt, pv, maps)
 
 
-def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table,
-                 fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd,
-                 road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
+def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
+                 cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead,
+                 Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
                  bounds, nbuf, rec):  # fmt: skip
     for ch in nb.prange(bounds.shape[0] - 1):
         lo = bounds[ch]
@@ -188,8 +188,8 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax
         for i in range(n_steps):
             _sense(i, i * control_dt, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in,
                    veh_out, first, ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
-            C.step_rows(A, R, G, Kc, cc_plan, cc_cmax, fc_plan, fc_cmax, cc_table, fc_table, lo,
-                        hi, W[W_RNG], W[W_RATE], W[W_V], W[W_A], xcc, xfc, dkcc,
+            C.step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table,
+                        fc_table, lo, hi, W[W_RNG], W[W_RATE], W[W_V], W[W_A], xcc, xfc, dkcc,
                         dkfc, a_des)  # fmt: skip
             for b in range(lo, hi):
                 U[U_DSAFE, b - lo] = A[b, C.A_DSAFE]
