@@ -60,8 +60,9 @@ def main() -> None:
     for key in [k for k in batch if k.endswith("_step_us")]:
         print(f"{key[:-8]:28s} {batch[key]:26.2f} {one[key]:10.2f}")
     for key in ("mpc_over_fuzzy_pid", "mpc_over_fuzzy_pid_table"):
-        met = "met" if batch[key] >= GOAL_RATIO else "missed"
-        print(f"{key:28s} {batch[key]:26.1f} {one[key]:10.1f}  goal >= {GOAL_RATIO:.0f}: {met}")
+        met = ["met" if r >= GOAL_RATIO else "missed" for r in (batch[key], one[key])]
+        print(f"{key:28s} {batch[key]:26.1f} {one[key]:10.1f}  goal >= {GOAL_RATIO:.0f}: "
+              f"{met[0]} (batch), {met[1]} (one car)")  # fmt: skip
     print(json.dumps({**{k: round(v, 3) for k, v in batch.items()},
                       "single_car": {k: round(v, 3) for k, v in one.items()}}))  # fmt: skip
 
