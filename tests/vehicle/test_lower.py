@@ -49,3 +49,13 @@ def test_stops_and_holds_at_standstill(car):
 def test_grade_is_absorbed_by_the_integral_term(car):
     run = car.follow(car.initial_state(2, 20.0), 0.0, 15.0, grade=[0.06, -0.06])
     np.testing.assert_allclose(run["acceleration"][:, -400:], 0.0, atol=0.02)
+
+
+def test_coasting_table_is_uniform_and_indexed_as_searched(car):
+    from fuzzyacc.vehicle._plant import interp_uniform
+
+    wt, torque = car.coast
+    np.testing.assert_allclose(np.diff(wt), wt[1] - wt[0], rtol=1e-12)
+    x = np.concatenate([np.random.default_rng(0).uniform(-10, 1010, 5000), wt])
+    got = np.array([interp_uniform(v, wt, torque) for v in x])
+    np.testing.assert_allclose(got, np.interp(x, wt, torque), rtol=0, atol=1e-9)

@@ -23,7 +23,6 @@ import numba as nb
 import numpy as np
 
 from ..control import _kernels as C
-from ..fuzzy._kernels import _renamed
 from ..scenario._kernels import (
     NO_TARGET,
     RD_LATENCY,
@@ -199,10 +198,11 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_m
                  maps, coast, every, rec)  # fmt: skip
 
 
-closed_loop_serial = nb.njit(cache=True, nogil=True, error_model="numpy")(_closed_loop)
-closed_loop_parallel = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)(
-    _renamed(_closed_loop, "_closed_loop_parallel")
-)
+# one build, parallel even for a batch run on one thread: numba compiles the body of a
+# prange as a kernel whose arrays are declared not to alias, and without that promise
+# every store into the state forces the plant's parameters to be read again (measured:
+# a plant step about 300 ns in a serial build, 60 ns in this one)
+closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)(_closed_loop)
 
 
 @_fn

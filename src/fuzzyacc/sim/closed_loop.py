@@ -33,9 +33,9 @@ from ..scenario._kernels import (
 )
 from ..scenario.lead import Lead
 from ..vehicle import DEFAULT_DT, Vehicle
-from ._loop import CHANNELS, N_CH, closed_loop_parallel, closed_loop_serial
+from ._loop import CHANNELS, N_CH, closed_loop
 
-PARALLEL_FROM = 64  # scenarios from which the multi-threaded kernel pays
+PARALLEL_FROM = 64  # scenarios from which running on several threads pays
 
 
 @cache
@@ -182,10 +182,11 @@ def run_arrays(
     is not used)."""
     bt = Batch(scenarios, control_dt, profile, fuzzy, car, every, settings, ahead)
     b = bt.rec.shape[0]
-    kernel = closed_loop_parallel if b >= PARALLEL_FROM else closed_loop_serial
-    bounds = chunk_bounds(bt.ahead, min(b, 8 * numba.get_num_threads()))  # serial: in turn
+    # a small batch in one chunk (one thread), a large one in chunks over all threads
+    nchunks = min(b, 8 * numba.get_num_threads()) if b >= PARALLEL_FROM else 1
+    bounds = chunk_bounds(bt.ahead, nchunks)
     s, acc, lead, car = bt.state, bt.acc, bt.lead, bt.car
-    kernel(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
+    closed_loop(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
            lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead,
            bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt, car._pv(bt.dt), car.lv, car.maps,
            car.coast, every, bounds, bt.nbuf, bt.rec)  # fmt: skip

@@ -43,6 +43,7 @@ from ._plant import (
     driveline_mass,
     engine_torque,
     interp,
+    interp_uniform,
     smooth_sign,
 )
 
@@ -73,7 +74,7 @@ def lower_step(
     """Throttle (0..1) and brake pressure command (MPa) for car ``b`` to follow ``a_des``.
 
     ``maps`` are the plant's tables (:func:`model._pack`), ``coast`` the open converter's
-    settled coasting torque against turbine speed."""
+    settled coasting torque against turbine speed (a uniform grid)."""
     eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff = maps[:10]
     coast_wt, coast_t = coast
     v = S[b, S_V]
@@ -100,7 +101,7 @@ def lower_step(
     if locked:
         t_coast = interp(wt, ct_x, ct_y)
     else:
-        t_coast = max(interp(wt, coast_wt, coast_t), 0.0)
+        t_coast = max(interp_uniform(wt, coast_wt, coast_t), 0.0)
     t_coast -= drag_torque(wt, pv)
     t_coast_axle = t_coast * ratio * (eff if t_coast >= 0.0 else 1.0 / eff)
     a_coast = (t_coast_axle / pv[P_R] - f_road) / m_eff

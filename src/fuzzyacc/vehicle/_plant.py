@@ -118,6 +118,19 @@ def interp(x, xs, ys):
 
 
 @_jit
+def interp_uniform(x, xs, ys):
+    """Linear interpolation in a table on a uniform grid ``xs``, held flat beyond its
+    ends: the knot is found by a division, not a search, so the table may be long."""
+    n = xs.shape[0]
+    if x <= xs[0]:
+        return ys[0]
+    if x >= xs[n - 1]:
+        return ys[n - 1]
+    k = min(int((x - xs[0]) / (xs[1] - xs[0])), n - 2)
+    return ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k])
+
+
+@_jit
 def engine_torque_and_slope(we, throttle, eng_x, eng_full, ct_x, ct_y):
     """Engine torque (N m) at speed ``we`` (rad/s), closed-throttle and full-load blend,
     and its slope d/d(we)."""

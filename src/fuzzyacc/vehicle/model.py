@@ -121,7 +121,8 @@ class Vehicle:
         self.params = load_vehicle(params) if isinstance(params, str) else params
         self.pv, self.maps, self.lv = _pack(self.params)
         # settled coasting torque of the open converter against turbine speed, for the
-        # lower controller's drive/brake switch
+        # lower controller's drive/brake switch; a uniform grid, which the controller
+        # indexes by division (a search through 501 knots cost more than the whole plant)
         wt = np.linspace(0.0, 1000.0, 501)
         ct = np.array([L.coast_torque(w, self.pv, *self.maps[:7]) for w in wt])
         self.coast = (wt, ct)
