@@ -7,6 +7,11 @@ aggregated set (maximum or sum) is piecewise linear with kinks only where a clip
 meets its level or where two pieces cross. All those points are found in closed form, so
 the aggregated set is known exactly as a polyline, and its centroid, bisector and maxima
 follow from formulas on straight segments: no sampling of the universe.
+
+Grid path. When every input and output is a strong partition of unit triangles (the
+paper's engines), only the rules of the input's cell fire and each output interval holds
+one falling and one rising term, whose clipped maximum has its vertices in closed form
+(:func:`_cell`): the same centroid for a fraction of the work (:func:`_grid_rows`).
 """
 
 from __future__ import annotations

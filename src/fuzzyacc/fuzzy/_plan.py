@@ -138,10 +138,9 @@ def _partition(var) -> tuple[np.ndarray, np.ndarray] | None:
 
 def _grid(engine: Engine, rules, r_conn, o_kind, o_agg, o_impl, o_method) -> dict:
     """The grid path's arrays (``g_on`` 1 when the engine qualifies, see
-    :func:`._kernels._grid_row`): every input and output a strong triangular partition,
-    every rule an AND of one unhedged term of each input with unhedged consequents,
-    and Mamdani outputs with min implication, max
-    aggregation and centroid."""
+    :func:`._kernels._grid_rows`): every input and output a strong triangular partition,
+    every rule an AND of one unhedged term of each input with unhedged consequents, and
+    Mamdani outputs with min implication, max aggregation and centroid."""
     ins = [_partition(v) for v in engine.inputs]
     outs = [_partition(o) for o in engine.outputs]
     ok = (

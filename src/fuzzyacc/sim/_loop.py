@@ -201,7 +201,8 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_m
 # one build, parallel even for a batch run on one thread: numba compiles the body of a
 # prange as a kernel whose arrays are declared not to alias, and without that promise
 # every store into the state forces the plant's parameters to be read again (measured:
-# a plant step about 300 ns in a serial build, 60 ns in this one)
+# a plant step about 300 ns in a serial build, 60 ns in this one). The promise holds:
+# every array written (state, record) is an array of its own
 closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)(_closed_loop)
 
 
