@@ -4,7 +4,8 @@ Per scenario and controller: settling time and overshoot (of the speed where the
 lead, of the gap against the safe distance where there is; :mod:`.tracking`) and the
 peak acceleration magnitude (0.5 s mean, :func:`.run.smoothed_acceleration`). The fuzzy
 PID *wins* a scenario where it settles sooner or overshoots less, and its peak
-acceleration is not higher.
+acceleration is not higher; one that never settles where the fixed PID does loses,
+whatever its overshoot (a gap that never closes to the safe distance overshoots nothing).
 """
 
 from __future__ import annotations
@@ -40,6 +41,16 @@ def _better(a, b) -> bool:
     return _never(b) or a < b
 
 
+def wins(fuzzy: dict, pid: dict) -> bool:
+    """Whether the fuzzy PID's scores (``settling_time_s``, ``overshoot``,
+    ``peak_accel``) beat the fixed PID's (module doc)."""
+    if _never(fuzzy["settling_time_s"]) and not _never(pid["settling_time_s"]):
+        return False
+    sooner = _better(fuzzy["settling_time_s"], pid["settling_time_s"])
+    less = fuzzy["overshoot"] < pid["overshoot"]
+    return bool((sooner or less) and fuzzy["peak_accel"] <= pid["peak_accel"])
+
+
 def fuzzy_vs_pid(scenarios, profile: str = "paper", settings=None):
     """(table, verdict): one row per scenario and controller, and per scenario whether
     the fuzzy PID wins."""
@@ -61,7 +72,5 @@ def fuzzy_vs_pid(scenarios, profile: str = "paper", settings=None):
     verdict = {}
     for name, group in table.groupby("scenario", sort=False):
         f, p = (group[group.controller == c].iloc[0] for c in CONTROLLERS)
-        sooner = _better(f.settling_time_s, p.settling_time_s)
-        less = f.overshoot < p.overshoot
-        verdict[name] = bool((sooner or less) and f.peak_accel <= p.peak_accel)
+        verdict[name] = wins(f, p)
     return table, verdict
