@@ -4,8 +4,10 @@ step and by the closed-loop kernel of :mod:`fuzzyacc.sim` for whole runs.
 State, per-row parameters and settings are float arrays with named columns (below), so
 a batch of cars steps in one call and no Python object sits in the inner loop. A step
 is two halves around the fuzzy engines: :func:`prepare` writes the engines' inputs,
-the engines evaluate the batch, :func:`finish` schedules the gains, runs the PIDs, the
-mode switch, the kinematic floor, the standstill hold and the saturation.
+the FC's engine evaluates the batch, :func:`finish_fc` schedules its gains, runs its
+PID, the kinematic floor and the standstill hold; the CC's engine evaluates the rows
+whose step it can still change, and :func:`finish_cc` runs the CC's PID, the mode
+switch and the saturation.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # ACC state, per row: the two PIDs (integral, filtered measurement, its rate, primed),
 # then the switch, hold, transfer and lead-tracking state; E1..GAINED carry values from
-# prepare to finish within a step
+# prepare to finish within a step, AFC..SLOT from the FC's half of finish to the CC's
 (
     A_CC_INT,
     A_CC_FILT,
@@ -51,10 +53,16 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
     A_TRK_R,
     A_TRK_V,
     A_TRK_AGE,
+    A_AFC,
+    A_IFC,
+    A_SLOT,
     A_N,
-) = range(26)
+) = range(29)
 A_CC, A_FC = A_CC_INT, A_FC_INT  # first column of each PID's state
 NO_TRACK = -1.0  # A_TRK_R without a target track
+# m/s²: how far below the CC's lowest possible command the FC's must be for the CC's
+# engine to be left out (rounding in the bound is some 1e-16; this is far beyond it)
+BOUND_MARGIN = 1e-9
 
 # per-row parameters: set speed (m/s) and the safe-distance policy
 R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
@@ -88,7 +96,9 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
-# universes (lower and upper end of input 1, then of input 2)
+# universes (lower and upper end of input 1, then of input 2), and the range the
+# scheduled gains can take (lowest, then highest; -inf/+inf where the engine's outputs
+# are not known to be bounded)
 (
     KC_S1,
     KC_S2,
@@ -101,9 +111,32 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     KC_BAND,
     KC_ALPHA,
     KC_RANGE,
+    KC_GLO,
+    KC_GHI,
     KC_N,
-) = (0, 1, 2, 5, 8, 11, 14, 15, 16, 17, 18, 22)
+) = (0, 1, 2, 5, 8, 11, 14, 15, 16, 17, 18, 22, 25, 28)
 CC, FC = 0, 1
+
+
+@_inline
+def pid_rate(A, b, c, meas, dt, alpha):
+    """The filtered measurement and its rate this step would give the PID whose state
+    starts at column ``c`` of row ``b``, the state left as it is."""
+    primed = A[b, c + 3] > 0.5
+    prev = A[b, c + 1] if primed else meas
+    filt = prev + alpha * (meas - prev)
+    return filt, ((filt - prev) / dt if primed else 0.0)
+
+
+@_inline
+def pid_measure(A, b, c, meas, dt, alpha):
+    """The measurement half of a PID step: the filtered measurement and its rate, which
+    the gains do not touch, stored. Returns the rate."""
+    filt, rate = pid_rate(A, b, c, meas, dt, alpha)
+    A[b, c + 1] = filt
+    A[b, c + 2] = rate
+    A[b, c + 3] = 1.0
+    return rate
 
 
 @_inline
@@ -111,19 +144,29 @@ def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band):
     """One step of the PID whose state starts at column ``c`` of row ``b``: derivative
     on the filtered measurement, integral separation, conditional-integration
     anti-windup. Returns the clipped output."""
-    primed = A[b, c + 3] > 0.5
-    prev = A[b, c + 1] if primed else meas
-    filt = prev + alpha * (meas - prev)
-    rate = (filt - prev) / dt if primed else 0.0
-    A[b, c + 1] = filt
-    A[b, c + 2] = rate
-    A[b, c + 3] = 1.0
+    rate = pid_measure(A, b, c, meas, dt, alpha)
     p_and_d = kp * error - kd * rate
     cand = A[b, c] + (ki * error * dt if abs(error) <= band else 0.0)
     u = p_and_d + cand
     if not ((u > umax and error > 0.0) or (u < umin and error < 0.0)):
         A[b, c] = cand
     return min(max(p_and_d + A[b, c], umin), umax)
+
+
+@_inline
+def pid_lowest(A, b, c, error, rate, Kc, k, dt):
+    """The lowest output :func:`pid_update` can give this step with controller ``k``'s
+    gains anywhere in their range (``KC_GLO..KC_GHI``, finite), for the ``rate`` of
+    :func:`pid_rate`; the state left as it is. Each product is bounded by the extreme
+    gain on its side (rounding is monotonic, so the bound holds in floating point)."""
+    lo, hi = KC_GLO, KC_GHI
+    p = (Kc[k, lo] if error >= 0.0 else Kc[k, hi]) * error
+    d = (Kc[k, hi + 2] if rate >= 0.0 else Kc[k, lo + 2]) * rate
+    integral = A[b, c]
+    if abs(error) <= Kc[k, KC_BAND]:  # the integral may take the step, or hold
+        ki = Kc[k, lo + 1] if error >= 0.0 else Kc[k, hi + 1]
+        integral = min(integral, integral + ki * error * dt)
+    return min(max(p - d + integral, Kc[k, KC_UMIN]), Kc[k, KC_UMAX])
 
 
 @_inline
@@ -249,14 +292,14 @@ def _controller(A, Kc, G, b, c, col, error, meas, dk, j):
 
 
 @_inline
-def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
-    """Second half of a step for row ``b``: the desired acceleration (m/s²)."""
-    e1, e2, rng, vr = A[b, A_E1], A[b, A_E2], A[b, A_RNG], A[b, A_VR]
+def finish_fc(A, R, G, Kc, b, v, dkfc, j):
+    """Second half of a step for row ``b``, the following side: the FC's command after
+    the transfer and the kinematic floor (kept in ``A_AFC`` for :func:`finish_cc`), the
+    standstill hold, the lead's estimated acceleration."""
+    e2, rng, vr = A[b, A_E2], A[b, A_RNG], A[b, A_VR]
     target = rng >= 0.0
     gained = A[b, A_GAINED] > 0.5
-    lost = (not target) and A[b, A_FOLLOW] > 0.5
-    i_cc, i_fc = A[b, A_CC_INT], A[b, A_FC_INT]
-    a_cc = _controller(A, Kc, G, b, CC, A_CC, e1, v, dkcc, j)
+    A[b, A_IFC] = A[b, A_FC_INT]
     a_fc = _controller(A, Kc, G, b, FC, A_FC, e2, -e2, dkfc, j)
     # standstill: hold behind a stopped lead; the lead moving off releases the hold
     lead_speed = v + vr
@@ -297,17 +340,51 @@ def finish(A, R, G, Kc, b, v, a, dkcc, dkfc, j):
         A[b, A_FC_OFF] = max(a_prev, 0.0) - a_fc
     else:
         A[b, A_FC_OFF] *= G[G_FADE]
+    a_fc += A[b, A_FC_OFF]
+    # the floor binds after the transfer (an emergency is not faded in) and comes on at
+    # most at the floor's jerk, so it never makes the command jump either
+    A[b, A_AFC] = min(a_fc, max(floor, a_prev - G[G_FLOOR_JERK] * G[G_DT]))
+    A[b, A_VR_PREV] = vr
+    A[b, A_V_PREV] = v
+
+
+@_inline
+def cc_needed(A, G, Kc, b, v):
+    """Whether the CC's exact command can decide this step. With a target the FC is in
+    charge wherever its command is at or below the CC's; where it is below even the
+    lowest command the CC's gains allow (:func:`pid_lowest`, after the transfer), the
+    CC's engine cannot change the step, and it is not evaluated. After
+    :func:`finish_fc`."""
+    if A[b, A_RNG] < 0.0 or not Kc[CC, KC_GLO] > -math.inf:
+        return True
+    _, rate = pid_rate(A, b, A_CC, v, G[G_DT], Kc[CC, KC_ALPHA])
+    lowest = pid_lowest(A, b, A_CC, A[b, A_E1], rate, Kc, CC, G[G_DT])
+    return not A[b, A_AFC] < lowest + A[b, A_CC_OFF] * G[G_FADE] - BOUND_MARGIN
+
+
+@_inline
+def finish_cc(A, G, Kc, b, v, dkcc, j, exact):
+    """Second half of a step for row ``b``, the cruise side and the switch: the desired
+    acceleration (m/s²). ``exact`` False where :func:`cc_needed` found the FC in charge
+    whatever the CC's gains: the CC then runs its measurement alone, as the full step
+    would leave it (its integral is held while the FC is in charge)."""
+    e1, rng = A[b, A_E1], A[b, A_RNG]
+    target = rng >= 0.0
+    lost = (not target) and A[b, A_FOLLOW] > 0.5
+    i_cc, i_fc = A[b, A_CC_INT], A[b, A_IFC]
+    holding = A[b, A_HOLD] > 0.5
+    a_fc = A[b, A_AFC]
+    if exact:
+        a_cc = _controller(A, Kc, G, b, CC, A_CC, e1, v, dkcc, j)
+    else:
+        pid_measure(A, b, A_CC, v, G[G_DT], Kc[CC, KC_ALPHA])
+        a_cc = math.inf
+    a_prev = A[b, A_PREV]
     if lost:
         A[b, A_CC_OFF] = a_prev - a_cc
     else:
         A[b, A_CC_OFF] *= G[G_FADE]
-    a_fc += A[b, A_FC_OFF]
     a_cc += A[b, A_CC_OFF]
-    # the floor binds after the transfer (an emergency is not faded in) and comes on at
-    # most at the floor's jerk, so it never makes the command jump either
-    a_fc = min(a_fc, max(floor, a_prev - G[G_FLOOR_JERK] * G[G_DT]))
-    A[b, A_VR_PREV] = vr
-    A[b, A_V_PREV] = v
     # min(a_CC, a_FC) with a target; the controller not in charge holds its integral
     fc_in_charge = target and a_fc <= a_cc
     if fc_in_charge:
@@ -365,21 +442,42 @@ def step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_ta
               lo, hi, rng, rate, v, a, xcc, xfc, dkcc, dkfc, out):  # fmt: skip
     """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``.
     The two engines' plans share the buffers ``fb, ib, bb`` (:func:`..fuzzy._plan.pack`),
-    each with its own layout."""
+    each with its own layout. The CC's engine runs only for the rows whose step it can
+    change (:func:`cc_needed`): those are packed to the front of ``xcc``, evaluated, and
+    their outputs put back in place."""
     for b in range(lo, hi):
         j = b - lo
         r, rr = track(A, G, b, rng[j], rate[j])
         prepare(A, R, G, Kc, b, r, rr, v[j], a[j], xcc, xfc, j)
-    if G[G_FUZZY] > 0.5 and G[G_TABLE] > 0.5:
+    fuzzy = G[G_FUZZY] > 0.5
+    engines = fuzzy and G[G_TABLE] < 0.5
+    if fuzzy and not engines:
         for j in range(hi - lo):
-            table_lookup(cc_table, Kc, CC, xcc, dkcc, j)
             table_lookup(fc_table, Kc, FC, xfc, dkfc, j)
-    elif G[G_FUZZY] > 0.5:
-        fast_eval_serial(xcc, fb, ib, bb, cc_meta, cc_cmax, 1, dkcc)
+    elif engines:
         fast_eval_serial(xfc, fb, ib, bb, fc_meta, fc_cmax, 1, dkfc)
+    n = 0
     for b in range(lo, hi):
         j = b - lo
-        out[j] = finish(A, R, G, Kc, b, v[j], a[j], dkcc, dkfc, j)
+        finish_fc(A, R, G, Kc, b, v[j], dkfc, j)
+        A[b, A_SLOT] = -1.0
+        if not engines or cc_needed(A, G, Kc, b, v[j]):
+            xcc[n, 0], xcc[n, 1] = xcc[j, 0], xcc[j, 1]
+            A[b, A_SLOT] = n
+            n += 1
+    if fuzzy and not engines:
+        for j in range(n):
+            table_lookup(cc_table, Kc, CC, xcc, dkcc, j)
+    elif engines and n > 0:
+        fast_eval_serial(xcc[:n], fb, ib, bb, cc_meta, cc_cmax, 1, dkcc[:n])
+    for b in range(hi - 1, lo - 1, -1):  # back in place: a row's slot is never after it
+        k = int(A[b, A_SLOT])
+        if k >= 0:
+            for o in range(3):
+                dkcc[b - lo, o] = dkcc[k, o]
+    for b in range(lo, hi):
+        j = b - lo
+        out[j] = finish_cc(A, G, Kc, b, v[j], dkcc, j, A[b, A_SLOT] >= 0.0)
 
 
 @_fn

@@ -47,6 +47,7 @@ class FuzzyPID:
         row[K.KC_ALPHA] = dt / (s.derivative_filter + dt)
         for k, variable in enumerate(engine.inputs):
             row[K.KC_RANGE + 2 * k : K.KC_RANGE + 2 * k + 2] = variable.range
+        row[K.KC_GLO : K.KC_GLO + 3], row[K.KC_GHI : K.KC_GHI + 3] = _gain_range(row, engine, fixed)
         self.row = row
 
     def table(self, points: int) -> np.ndarray:
@@ -76,3 +77,26 @@ class FuzzyPID:
         out = np.empty_like(dk)
         K.gains_batch(kc, 0, np.ascontiguousarray(dk), not self.fixed, out)
         return out[:, 0], out[:, 1], out[:, 2]
+
+
+def _gain_range(row, engine, fixed: bool):
+    """Lowest and highest gains (Kp, Ki, Kd) the schedule can give: ``K0 + scale dK``,
+    clipped, over the range of the engine's outputs. Known where the engine is on its
+    grid path (centroids of triangles within the outer peaks; the default where no rule
+    fires); otherwise -inf and +inf (the step then never leaves an engine out)."""
+    k0, sc = row[K.KC_K0 : K.KC_K0 + 3], row[K.KC_SC : K.KC_SC + 3]
+    kmin, kmax = row[K.KC_KMIN : K.KC_KMIN + 3], row[K.KC_KMAX : K.KC_KMAX + 3]
+    args = engine.plan.args
+    if fixed:
+        ends = np.zeros((2, 3))
+    elif args["g_on"][0] == 1 and len(engine.outputs) == 3:
+        peaks, n, default = args["q_peaks"], args["q_n"], args["defaults"]
+        ends = np.array([[peaks[o, 0] for o in range(3)], [peaks[o, n[o] - 1] for o in range(3)]])
+        ends = np.vstack([ends, default])  # NaN (no default) spoils the range: none known
+    else:
+        return np.full(3, -np.inf), np.full(3, np.inf)
+    if not np.isfinite(ends).all():
+        return np.full(3, -np.inf), np.full(3, np.inf)
+    # the kernel's own operations on each end, so that the range holds to the last bit
+    gains = np.minimum(np.maximum(k0 + sc * ends, kmin), kmax)
+    return gains.min(axis=0), gains.max(axis=0)
