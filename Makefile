@@ -46,8 +46,13 @@ lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check src tests bench
 	$(VENV)/bin/ruff format --check src tests bench
 
+# two workers, a test file each at a time (its module fixtures run once): the suite's
+# heavy files (the MPC on the standard suite, the kernels' first compile) split over
+# two cores
+TEST_WORKERS ?= 2
+
 test: $(VENV)/.installed $(PEERS)/.installed fuzzylite-tool browser lint
-	$(VENV)/bin/python -m pytest -q
+	$(VENV)/bin/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
 bench: $(VENV)/.installed $(PEERS)/.installed
 	@for b in bench/*.py; do case $$b in bench/extra.py|bench/_*) continue;; esac; \
