@@ -10,7 +10,7 @@ from fuzzyacc.control import _kernels as K
 from fuzzyacc.control import fuzzy_pid
 from fuzzyacc.control.acc import ACC
 from fuzzyacc.scenario.library import resolve
-from fuzzyacc.sim.closed_loop import Batch, run_arrays
+from fuzzyacc.sim import closed_loop
 
 
 def test_the_lowest_output_bounds_every_gain_in_range():
@@ -56,20 +56,25 @@ def scenarios():
 
 
 def test_runs_identical_with_the_cc_engine_always_evaluated(scenarios, monkeypatch):
-    _, skipping = run_arrays(scenarios)
-    left_out = _cc_rows_left_out(scenarios)
-    with monkeypatch.context() as m:
-        m.setattr(fuzzy_pid, "_gain_range", lambda *a: (np.full(3, -np.inf), np.full(3, np.inf)))
-        _, always = run_arrays(scenarios)
-        assert _cc_rows_left_out(scenarios) == 0
+    skipping, left_out = _run(scenarios, monkeypatch)
+    unknown = (np.full(3, -np.inf), np.full(3, np.inf))  # no range known: never left out
+    monkeypatch.setattr(fuzzy_pid, "_gain_range", lambda *args: unknown)
+    always, none_left_out = _run(scenarios, monkeypatch)
     np.testing.assert_array_equal(skipping, always)
-    assert left_out > 0  # the skip happened
+    assert left_out > 0 and none_left_out == 0  # the skip happened, then did not
 
 
-def _cc_rows_left_out(scenarios) -> int:
-    """Rows whose CC engine the last control step left out (ACC stepped from Python)."""
-    bt = Batch(scenarios, 0.02, "paper", True, None, 1, None, None)
-    acc, n = bt.acc, len(scenarios)
-    gaps = np.array([20.0 + 5 * i for i in range(n)])
-    acc.step(gaps, np.zeros(n), np.full(n, 15.0), np.zeros(n))  # well behind the safe gap
-    return int((acc.A[:, K.A_SLOT] < 0).sum())
+def _run(scenarios, monkeypatch):
+    """The closed loop's record, and how many rows its last step left the CC's engine
+    out of (the ACC the run builds, kept)."""
+    made = []
+
+    class Kept(ACC):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            made.append(self)
+
+    monkeypatch.setattr(closed_loop, "ACC", Kept)
+    _, rec = closed_loop.run_arrays(scenarios)
+    (acc,) = made
+    return rec, int((acc.A[:, K.A_SLOT] < 0).sum())
