@@ -1,9 +1,12 @@
 """The paper's four tests: our figures beside the paper's, and the fuzzy PID against the
 fixed-gain PID with its base gains (the paper's claim)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from fuzzyacc.control.settings import load_settings
 from fuzzyacc.metrics.compare import fuzzy_vs_pid
 from fuzzyacc.metrics.reference import reference_table
 from fuzzyacc.scenario.library import resolve
@@ -63,3 +66,25 @@ def test_fuzzy_pid_against_the_fixed_gain_pid(cases):
     table, verdict = fuzzy_vs_pid([s for s, _ in cases])
     print("\n" + table.to_string(index=False))
     assert verdict == FUZZY_WINS
+
+
+#: FC settings found by a search over base gains and scales (docs/control.md)
+BEATS_PID = Path(__file__).parents[2] / "examples" / "fc-beats-pid.yaml"
+
+
+def test_with_the_example_settings_the_fuzzy_pid_wins_all_four(cases):
+    """With ``examples/fc-beats-pid.yaml`` the fuzzy PID beats its fixed-gain PID on all
+    four tests, each FC test by at least 3 % in settling or overshoot (not a rounding),
+    and keeps the paper's figures as the shipped settings do."""
+    settings = load_settings(BEATS_PID)
+    scenarios = [s for s, _ in cases]
+    table, verdict = fuzzy_vs_pid(scenarios, settings=settings)
+    print("\n" + table.to_string(index=False))
+    assert all(verdict.values()), verdict
+    for name in ("paper-fc-follow", "paper-fc-cutin"):
+        f, p = (table[(table.scenario == name) & (table.controller == c)].iloc[0]
+                for c in ("fuzzy-pid", "pid"))  # fmt: skip
+        sooner = 1 - f.settling_time_s / p.settling_time_s
+        assert max(sooner, 1 - f.overshoot / p.overshoot) >= 0.03, name
+    table = reference_table(simulate(scenarios, settings=settings), cases)
+    assert {(r.scenario, r.figure) for r in table.itertuples() if not r.within} == KNOWN_MISSES
