@@ -17,6 +17,7 @@ import math
 import numba as nb
 import numpy as np
 
+from .._numeric import flushed
 from ..fuzzy._kernels import fast_eval_serial
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
@@ -124,7 +125,7 @@ def pid_rate(A, b, c, meas, dt, alpha):
     starts at column ``c`` of row ``b``, the state left as it is."""
     primed = A[b, c + 3] > 0.5
     prev = A[b, c + 1] if primed else meas
-    filt = prev + alpha * (meas - prev)
+    filt = flushed(prev + alpha * (meas - prev))
     return filt, ((filt - prev) / dt if primed else 0.0)
 
 
@@ -316,6 +317,7 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
         # exceeds the safe distance, so it acts on a real threat only
         raw = 0.0 if gained else (vr + v - A[b, A_VR_PREV] - A[b, A_V_PREV]) / G[G_DT]
         lead_acc = 0.0 if gained else A[b, A_LEAD_ACC] + G[G_LEAD_ALPHA] * (raw - A[b, A_LEAD_ACC])
+        lead_acc = flushed(lead_acc)  # a lead and host at rest decay it to 0
         A[b, A_LEAD_ACC] = lead_acc
         if target:
             # two needs, each relaxed as the gap opens (opening speed, gap beyond the safe
@@ -339,7 +341,7 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
     elif released:  # the brakes let go: pull away from rest, not from the holding command
         A[b, A_FC_OFF] = max(a_prev, 0.0) - a_fc
     else:
-        A[b, A_FC_OFF] *= G[G_FADE]
+        A[b, A_FC_OFF] = flushed(A[b, A_FC_OFF] * G[G_FADE])
     a_fc += A[b, A_FC_OFF]
     # the floor binds after the transfer (an emergency is not faded in) and comes on at
     # most at the floor's jerk, so it never makes the command jump either
@@ -359,7 +361,7 @@ def cc_needed(A, G, Kc, b, v):
         return True
     _, rate = pid_rate(A, b, A_CC, v, G[G_DT], Kc[CC, KC_ALPHA])
     lowest = pid_lowest(A, b, A_CC, A[b, A_E1], rate, Kc, CC, G[G_DT])
-    return not A[b, A_AFC] < lowest + A[b, A_CC_OFF] * G[G_FADE] - BOUND_MARGIN
+    return not A[b, A_AFC] < lowest + flushed(A[b, A_CC_OFF] * G[G_FADE]) - BOUND_MARGIN
 
 
 @_inline
@@ -383,7 +385,7 @@ def finish_cc(A, G, Kc, b, v, dkcc, j, exact):
     if lost:
         A[b, A_CC_OFF] = a_prev - a_cc
     else:
-        A[b, A_CC_OFF] *= G[G_FADE]
+        A[b, A_CC_OFF] = flushed(A[b, A_CC_OFF] * G[G_FADE])
     a_cc += A[b, A_CC_OFF]
     # min(a_CC, a_FC) with a target; the controller not in charge holds its integral
     fc_in_charge = target and a_fc <= a_cc

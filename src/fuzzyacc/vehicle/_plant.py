@@ -16,6 +16,7 @@ import math
 
 import numba as nb
 
+from .._numeric import flushed
 from ..units import KMH, RPM
 
 _jit = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -333,7 +334,7 @@ def plant_step(
         I[b, I_QIDX] = (q + 1) % lag
     else:
         delayed = p_cmd
-    S[b, S_P] += lag_gain(dt, pv, P_GAIN_B, pv[P_TAU_B]) * (delayed - S[b, S_P])
+    S[b, S_P] = flushed(S[b, S_P] + lag_gain(dt, pv, P_GAIN_B, pv[P_TAU_B]) * (delayed - S[b, S_P]))
     p = S[b, S_P]
 
     dip, ratio = _shift_logic(b, S, I, pv, throttle, dt, sch_thr, sch_up, sch_down, g_ratio)
@@ -367,7 +368,9 @@ def plant_step(
 
     # engine: the throttle acts through a first-order torque response (throttle body,
     # turbocharger); the idle governor and the rev limiter act on what the engine sees
-    S[b, S_TH] += lag_gain(dt, pv, P_GAIN_E, pv[P_TAU_E]) * (throttle - S[b, S_TH])
+    S[b, S_TH] = flushed(
+        S[b, S_TH] + lag_gain(dt, pv, P_GAIN_E, pv[P_TAU_E]) * (throttle - S[b, S_TH])
+    )
     we = S[b, S_WE]
     rpm = we / RPM
     th = max(S[b, S_TH], min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - rpm), 0.0), pv[P_IDLE_MAX]))
@@ -424,7 +427,9 @@ def plant_step(
     f_driven = f_rear if pv[P_RWD] != 0.0 else f_front
     n_driven = n_rear if pv[P_RWD] != 0.0 else n_front
     kappa = pv[P_SLIP] * f_driven / max(mu * n_driven, 1.0)
-    S[b, S_KAPPA] += lag_gain(dt, pv, P_GAIN_K, SLIP_LAG) * (kappa - S[b, S_KAPPA])
+    S[b, S_KAPPA] = flushed(
+        S[b, S_KAPPA] + lag_gain(dt, pv, P_GAIN_K, SLIP_LAG) * (kappa - S[b, S_KAPPA])
+    )
     a = (f_tyre - f_roll - f_aero - f_grade) / m_eff
     if not moving:
         # static: the brakes (up to adhesion) hold against the drive and the grade; the car
