@@ -88,13 +88,13 @@ def _gain_range(row, engine, fixed: bool):
     kmin, kmax = row[K.KC_KMIN : K.KC_KMIN + 3], row[K.KC_KMAX : K.KC_KMAX + 3]
     args = engine.plan.args
     if fixed:
-        ends = np.zeros((2, 3))
+        ends = np.zeros((1, 3))
     elif args["g_on"][0] == 1 and len(engine.outputs) == 3:
-        peaks, n, default = args["q_peaks"], args["q_n"], args["defaults"]
-        ends = np.array([[peaks[o, 0] for o in range(3)], [peaks[o, n[o] - 1] for o in range(3)]])
-        ends = np.vstack([ends, default])  # NaN (no default) spoils the range: none known
+        peaks, last = args["q_peaks"], args["q_n"] - 1
+        # outer peaks and the default; NaN (no default) spoils the range: none known
+        ends = np.vstack([peaks[:3, 0], peaks[np.arange(3), last], args["defaults"]])
     else:
-        return np.full(3, -np.inf), np.full(3, np.inf)
+        ends = np.full((1, 3), np.nan)
     if not np.isfinite(ends).all():
         return np.full(3, -np.inf), np.full(3, np.inf)
     # the kernel's own operations on each end, so that the range holds to the last bit
