@@ -54,8 +54,9 @@ def test_grade_is_absorbed_by_the_integral_term(car):
 def test_coasting_table_is_uniform_and_indexed_as_searched(car):
     from fuzzyacc.vehicle._plant import interp_uniform
 
-    wt, torque = car.coast
+    wt, table = car.coast
+    torque = table[0]
     np.testing.assert_allclose(np.diff(wt), wt[1] - wt[0], rtol=1e-12)
     x = np.concatenate([np.random.default_rng(0).uniform(-10, 1010, 5000), wt])
-    got = np.array([interp_uniform(v, wt, torque) for v in x])
+    got = np.array([interp_uniform(v, wt, table) for v in x])
     np.testing.assert_allclose(got, np.interp(x, wt, torque), rtol=0, atol=1e-9)

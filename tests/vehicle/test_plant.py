@@ -51,7 +51,7 @@ def test_constant_force_closed_form():
     pv = car.pv
 
     f_brake = 2 * (pv[K.P_KF] + pv[K.P_KR] * pv[K.P_REAR_RATIO]) * 4.0 / pv[K.P_R]
-    m_eff = K.driveline_mass(1, True, pv, car.maps[7], car.maps[8])
+    m_eff = K.driveline_mass(1, True, pv, car.maps[5], car.maps[6])
     want = v0 - f_brake / m_eff * run.t
     np.testing.assert_allclose(run["speed"][0], want, atol=1e-9)
     np.testing.assert_allclose(
@@ -65,7 +65,7 @@ def test_aerodynamic_coast_closed_form():
     pv = car.pv
     v0 = 40.0
     run = car.run(car.initial_state(1, v0), 20.0)
-    k = 0.5 * pv[K.P_RHO] * pv[K.P_CD_A] / K.driveline_mass(1, True, pv, car.maps[7], car.maps[8])
+    k = 0.5 * pv[K.P_RHO] * pv[K.P_CD_A] / K.driveline_mass(1, True, pv, car.maps[5], car.maps[6])
     want = v0 / (1 + k * v0 * run.t)
     np.testing.assert_allclose(run["speed"][0], want, rtol=2e-5)
 
@@ -126,7 +126,7 @@ def test_low_adhesion_limits_braking(car):
     road = p.body.rolling_resistance * p.body.mass * 9.81 + 0.5 * p.road.air_density * (
         p.body.drag_coefficient * p.body.frontal_area * v**2
     )
-    m_eff = K.driveline_mass(int(run["gear"][0, 300]), True, car.pv, car.maps[7], car.maps[8])
+    m_eff = K.driveline_mass(int(run["gear"][0, 300]), True, car.pv, car.maps[5], car.maps[6])
     want = -(0.35 * p.road.adhesion * 9.81 * p.body.mass + road) / m_eff
     assert decel == pytest.approx(want, rel=0.03)
 

@@ -17,6 +17,8 @@ import numba as nb
 from ._plant import (
     I_GEAR,
     I_LOCKED,
+    P_BRAKE_F,
+    P_BRAKE_R,
     P_CD_A,
     P_CRR,
     P_FD,
@@ -25,26 +27,24 @@ from ._plant import (
     P_IDLE,
     P_IDLE_GAIN,
     P_IDLE_MAX,
+    P_INV_R,
     P_JE,
-    P_KF,
-    P_KR,
     P_MASS,
     P_PMAX,
     P_R,
-    P_REAR_RATIO,
     P_RHO,
-    RPM,
+    PER_V_ROLL,
     S_A,
     S_V,
     S_WE,
-    V_ROLL,
     converter,
     drag_torque,
     driveline_mass,
+    engine_curves,
     engine_torque,
-    interp,
     interp_uniform,
     smooth_sign,
+    torque_ratio,
 )
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
@@ -75,7 +75,7 @@ def lower_step(
 
     ``maps`` are the plant's tables (:func:`model._pack`), ``coast`` the open converter's
     settled coasting torque against turbine speed (a uniform grid)."""
-    eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr, g_ratio, g_inertia, g_eff = maps[:10]
+    eng_x, eng_map, tc_sr, _, tc_tr, g_ratio, g_inertia, g_eff = maps[:8]
     coast_wt, coast_t = coast
     v = S[b, S_V]
     gear = I[b, I_GEAR]
@@ -87,24 +87,24 @@ def lower_step(
     a_cmd = a_des + integ + lv[L_KP] * (a_des - S[b, S_A])
 
     m_eff = driveline_mass(gear, locked, pv, g_ratio, g_inertia)
-    f_road = pv[P_CRR] * pv[P_MASS] * pv[P_G] * smooth_sign(v / V_ROLL) + (
+    f_road = pv[P_CRR] * pv[P_MASS] * pv[P_G] * smooth_sign(v * PER_V_ROLL) + (
         0.5 * pv[P_RHO] * pv[P_CD_A] * v * v
     )
     ratio = g_ratio[gear - 1] * pv[P_FD]
     eff = g_eff[gear - 1] * pv[P_FD_EFF]
-    wt = v / pv[P_R] * ratio
+    wt = v * pv[P_INV_R] * ratio
     we = S[b, S_WE]
     # coasting (closed throttle) drive torque at this state: engine drag when locked; with
     # the converter open, the settled coasting torque tabulated at load (coast_t) but never
     # counting on engine braking: through an open converter it is slow to build and hard
     # to dose, so decelerations beyond the creep are left to the brakes
     if locked:
-        t_coast = interp(wt, ct_x, ct_y)
+        t_coast = engine_curves(wt, eng_x, eng_map)[2]
     else:
         t_coast = max(interp_uniform(wt, coast_wt, coast_t), 0.0)
     t_coast -= drag_torque(wt, pv)
     t_coast_axle = t_coast * ratio * (eff if t_coast >= 0.0 else 1.0 / eff)
-    a_coast = (t_coast_axle / pv[P_R] - f_road) / m_eff
+    a_coast = (t_coast_axle * pv[P_INV_R] - f_road) / m_eff
 
     braking = C[b, C_BRAKING] != 0.0
     if braking and a_cmd > a_coast + 0.5 * lv[L_BAND]:
@@ -114,40 +114,35 @@ def lower_step(
     C[b, C_BRAKING] = 1.0 if braking else 0.0
     if braking:
         f_brake = max(m_eff * (a_coast - a_cmd), 0.0)
-        gain = 2.0 * (pv[P_KF] + pv[P_KR] * pv[P_REAR_RATIO]) / pv[P_R]
-        return 0.0, min(f_brake / gain, pv[P_PMAX])
+        return 0.0, min(f_brake / (pv[P_BRAKE_F] + pv[P_BRAKE_R]), pv[P_PMAX])
 
     t_axle = (m_eff * a_cmd + f_road) * pv[P_R]
     t_in = t_axle / ratio / (eff if t_axle >= 0.0 else 1.0 / eff) + drag_torque(wt, pv)
     if locked:
-        t_engine = t_in + pv[P_JE] * a_cmd / pv[P_R] * ratio
+        t_engine = t_in + pv[P_JE] * a_cmd * pv[P_INV_R] * ratio
     else:
-        w = max(we, 1e-6)
-        sr = min(wt / w, 1.0)
-        tp, tt, _ = converter(w, wt, tc_sr, tc_cap, tc_tr)
-        tr = tt / tp if tp > 0.0 else 1.0
+        sr = min(wt / max(we, 1e-6), 1.0)
+        tr = torque_ratio(sr, tc_sr, tc_tr)
         t_engine = t_in / tr if t_in > 0.0 else t_in  # pump torque the turbine needs
         if sr >= 1.0:
             t_engine = max(t_engine, 0.0)
-    closed = interp(we, ct_x, ct_y)
-    full = interp(we, eng_x, eng_full)
+    full, _, closed, _ = engine_curves(we, eng_x, eng_map)
     throttle = (t_engine - closed) / (full - closed)
     return min(max(throttle, 0.0), 1.0), 0.0
 
 
 @_fn
-def coast_torque(wt, pv, eng_x, eng_full, ct_x, ct_y, tc_sr, tc_cap, tc_tr):
+def coast_torque(wt, pv, eng_x, eng_map, tc_sr, tc_cap, tc_tr):
     """Turbine torque (N m) of the open converter once the engine has settled with the
     throttle closed (idle governor active): the engine speed where engine torque equals
     pump torque, found by bisection."""
     lo = 1.0
-    hi = max(2.0 * wt, 4.0 * pv[P_IDLE] * RPM)
+    hi = max(2.0 * wt, 4.0 * pv[P_IDLE])
     for _ in range(60):
         we = 0.5 * (lo + hi)
-        rpm = we / RPM
-        th = min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - rpm), 0.0), pv[P_IDLE_MAX])
+        th = min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - we), 0.0), pv[P_IDLE_MAX])
         tp, _, _ = converter(we, wt, tc_sr, tc_cap, tc_tr)
-        if engine_torque(we, th, eng_x, eng_full, ct_x, ct_y) > tp:
+        if engine_torque(we, th, eng_x, eng_map) > tp:
             lo = we
         else:
             hi = we

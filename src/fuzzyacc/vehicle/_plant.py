@@ -17,7 +17,6 @@ import math
 import numba as nb
 
 from .._numeric import flushed
-from ..units import KMH, RPM
 
 _jit = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
@@ -43,7 +42,11 @@ I_GEAR, I_SHIFT_FROM, I_SHIFT_TO, I_LOCKED, I_QIDX, I_N = range(6)
     O_M_EFF,
     O_N,
 ) = range(14)
-# scalar parameters
+# scalar parameters, SI: engine speeds in rad/s (the idle governor's gain per rad/s, the
+# limiter's band as its inverse), the gearbox drag's slope per rad/s; the last ones
+# derived when packed (the wheel radius's inverse, the axles' shares of the weight, the
+# brakes' force per MPa, the body and wheels' mass) so that a step multiplies where it
+# would divide
 (
     P_MASS,
     P_LF,
@@ -81,69 +84,98 @@ I_GEAR, I_SHIFT_FROM, I_SHIFT_TO, I_LOCKED, I_QIDX, I_N = range(6)
     P_DRAG0,
     P_DRAG1,
     P_SLIP,
-    P_LIMIT_BAND,
-    P_LOCK_T,
+    P_INV_LIMIT_BAND,
+    P_LOCK_RATE,
     P_LOCK_CAP,
     P_GAIN_B,
     P_GAIN_E,
     P_GAIN_K,
+    P_INV_R,
+    P_WHEELS_MASS,
+    P_FRONT_SHARE,
+    P_REAR_SHARE,
+    P_H_SHARE,
+    P_BRAKE_F,
+    P_BRAKE_R,
     P_DT,
     P_N,
-) = range(44)
+) = range(51)
 V_ROLL = 0.1  # m/s: rolling resistance fades in below this speed (smooth sign)
+PER_V_ROLL = 1.0 / V_ROLL
 V_STOP = 1e-3  # m/s: below this the car is at a standstill
 LOCK_SLIP = 2.0  # rad/s: the lock-up clutch's friction is smoothed over this slip
 SLIP_LAG = 0.05  # s: the tyre's slip builds up with a lag (relaxation length over speed)
 
 
 @_jit
-def interp_both(x, xs, ys):
-    """Value and slope of the linear interpolation in a short sorted table, held flat
-    (slope 0) beyond its ends: one search for both."""
+def segment(x, xs):
+    """Where ``x`` lies in a short sorted table ``xs``: the knot ``k`` starting its
+    segment, the offset ``x - xs[k]``, and whether it lies inside; beyond the ends the
+    end knot at offset 0."""
     n = xs.shape[0]
     if x <= xs[0]:
-        return ys[0], 0.0
+        return 0, 0.0, False
     if x >= xs[n - 1]:
-        return ys[n - 1], 0.0
+        return n - 1, 0.0, False
     k = 1
     while xs[k] < x:
         k += 1
-    slope = (ys[k] - ys[k - 1]) / (xs[k] - xs[k - 1])
-    return ys[k - 1] + slope * (x - xs[k - 1]), slope
+    return k - 1, x - xs[k - 1], True
 
 
 @_jit
-def interp(x, xs, ys):
+def interp_both(x, xs, table):
+    """Value and slope of the linear interpolation in a short sorted table, held flat
+    (slope 0) beyond its ends: one search for both. ``table`` holds the values at
+    ``xs`` (row 0) and the slope of the segment each starts (row 1): a step multiplies,
+    the division was done once, when the table was made."""
+    k, offset, inside = segment(x, xs)
+    slope = table[1, k] if inside else 0.0
+    return table[0, k] + slope * offset, slope
+
+
+@_jit
+def interp(x, xs, table):
     """Linear interpolation in a short sorted table, held flat beyond its ends."""
-    return interp_both(x, xs, ys)[0]
+    return interp_both(x, xs, table)[0]
 
 
 @_jit
-def interp_uniform(x, xs, ys):
+def interp_uniform(x, xs, table):
     """Linear interpolation in a table on a uniform grid ``xs``, held flat beyond its
     ends: the knot is found by a division, not a search, so the table may be long."""
     n = xs.shape[0]
     if x <= xs[0]:
-        return ys[0]
+        return table[0, 0]
     if x >= xs[n - 1]:
-        return ys[n - 1]
+        return table[0, n - 1]
     k = min(int((x - xs[0]) / (xs[1] - xs[0])), n - 2)
-    return ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k])
+    return table[0, k] + table[1, k] * (x - xs[k])
 
 
 @_jit
-def engine_torque_and_slope(we, throttle, eng_x, eng_full, ct_x, ct_y):
+def engine_curves(we, eng_x, eng_map):
+    """Full-load and closed-throttle torque (N m) at engine speed ``we`` (rad/s), each
+    with its slope d/d(we): one search for both, the curves tabulated on the union of
+    their knots (``eng_map`` rows: full load, its slopes, closed throttle, its slopes)."""
+    k, offset, inside = segment(we, eng_x)
+    dfull = eng_map[1, k] if inside else 0.0
+    dclosed = eng_map[3, k] if inside else 0.0
+    return eng_map[0, k] + dfull * offset, dfull, eng_map[2, k] + dclosed * offset, dclosed
+
+
+@_jit
+def engine_torque_and_slope(we, throttle, eng_x, eng_map):
     """Engine torque (N m) at speed ``we`` (rad/s), closed-throttle and full-load blend,
     and its slope d/d(we)."""
-    closed, dclosed = interp_both(we, ct_x, ct_y)
-    full, dfull = interp_both(we, eng_x, eng_full)
+    full, dfull, closed, dclosed = engine_curves(we, eng_x, eng_map)
     return closed + throttle * (full - closed), dclosed + throttle * (dfull - dclosed)
 
 
 @_jit
-def engine_torque(we, throttle, eng_x, eng_full, ct_x, ct_y):
+def engine_torque(we, throttle, eng_x, eng_map):
     """Engine torque (N m) at speed ``we`` (rad/s): closed-throttle and full-load blend."""
-    return engine_torque_and_slope(we, throttle, eng_x, eng_full, ct_x, ct_y)[0]
+    return engine_torque_and_slope(we, throttle, eng_x, eng_map)[0]
 
 
 @_jit
@@ -157,7 +189,8 @@ def lag_gain(dt, pv, slot, tau):
 
 @_jit
 def converter(we, wt, tc_sr, tc_cap, tc_tr):
-    """Pump and turbine torque and d(pump torque)/d(we) of the open converter.
+    """Pump and turbine torque and d(pump torque)/d(we) of the open converter (tables with
+    slopes, :func:`interp_both`).
 
     Capacity C = 1/K^2 is interpolated (it falls to 0 at the coupling point SR = 1).
     Reverse flow (SR > 1, coasting): SR is reflected to 2 - SR, the turbine drives, the
@@ -167,19 +200,10 @@ def converter(we, wt, tc_sr, tc_cap, tc_tr):
     sr = wt / w
     reverse = sr > 1.0
     x = max(2.0 - sr, 0.0) if reverse else sr
-    n = tc_sr.shape[0]
-    if x <= tc_sr[0]:
-        cap, dcap, tr = tc_cap[0], 0.0, tc_tr[0]
-    elif x >= tc_sr[n - 1]:
-        cap, dcap, tr = tc_cap[n - 1], 0.0, tc_tr[n - 1]
-    else:
-        k = 1
-        while tc_sr[k] < x:
-            k += 1
-        f = (x - tc_sr[k - 1]) / (tc_sr[k] - tc_sr[k - 1])
-        dcap = (tc_cap[k] - tc_cap[k - 1]) / (tc_sr[k] - tc_sr[k - 1])
-        cap = tc_cap[k - 1] + f * (tc_cap[k] - tc_cap[k - 1])
-        tr = tc_tr[k - 1] + f * (tc_tr[k] - tc_tr[k - 1])
+    k, offset, inside = segment(x, tc_sr)
+    dcap = tc_cap[1, k] if inside else 0.0
+    cap = tc_cap[0, k] + dcap * offset
+    tr = tc_tr[0, k] + tc_tr[1, k] * offset  # the offset is 0 beyond the ends
     if not reverse:
         tp = cap * w * w
         return tp, tr * tp, 2.0 * cap * w - dcap * wt  # d/dwe of cap(wt/we)*we^2
@@ -188,8 +212,18 @@ def converter(we, wt, tc_sr, tc_cap, tc_tr):
 
 
 @_jit
+def torque_ratio(sr, tc_sr, tc_tr):
+    """The open converter's torque ratio at speed ratio ``sr``: 1 from the coupling
+    point on, where it passes the torque as it is (as :func:`converter`)."""
+    if sr >= 1.0:
+        return 1.0
+    return interp(sr, tc_sr, tc_tr)
+
+
+@_jit
 def schedule_speed(table, g, throttle, sch_thr):
-    """Shift speed (km/h) of row ``g`` of a shift table at this throttle."""
+    """Shift speed (m/s, the output shaft's as road speed) of row ``g`` of a shift table
+    at this throttle."""
     n = sch_thr.shape[0]
     if throttle <= sch_thr[0]:
         return table[g, 0]
@@ -233,23 +267,22 @@ def _shift_logic(b, S, I, pv, throttle, dt, sch_thr, sch_up, sch_down, g_ratio):
     if S[b, S_SINCE_SHIFT] < pv[P_MIN_SHIFT]:
         return 1.0, g_ratio[g - 1] * pv[P_FD]
     v = S[b, S_V] * (1.0 + S[b, S_KAPPA])  # the gearbox sees its output shaft, not the road
-    kmh = v / KMH
-    turbine_rpm = v / pv[P_R] * g_ratio[g - 1] * pv[P_FD] / RPM
+    turbine = v * pv[P_INV_R] * g_ratio[g - 1] * pv[P_FD]
     target = g
     line = 0.0
-    if g < n_gears and turbine_rpm > pv[P_LIMIT]:
+    if g < n_gears and turbine > pv[P_LIMIT]:
         target = g + 1
-        line = kmh
-    elif g < n_gears and kmh > schedule_speed(sch_up, g - 1, throttle, sch_thr):
+        line = v
+    elif g < n_gears and v > schedule_speed(sch_up, g - 1, throttle, sch_thr):
         target = g + 1
         line = schedule_speed(sch_up, g - 1, throttle, sch_thr)
-    elif g > 1 and kmh < schedule_speed(sch_down, g - 2, throttle, sch_thr):
+    elif g > 1 and v < schedule_speed(sch_down, g - 2, throttle, sch_thr):
         target = g - 1
         line = schedule_speed(sch_down, g - 2, throttle, sch_thr)
     if target != g:
         # the line was crossed during the last step: the shift is already that far along
-        dv = abs(S[b, S_A]) * (1.0 + S[b, S_KAPPA]) * dt / KMH
-        late = min(abs(kmh - line) / dv, 1.0) * dt if dv > 0.0 else 0.0
+        dv = abs(S[b, S_A]) * (1.0 + S[b, S_KAPPA]) * dt
+        late = min(abs(v - line) / dv, 1.0) * dt if dv > 0.0 else 0.0
         I[b, I_SHIFT_FROM] = g
         I[b, I_SHIFT_TO] = target
         I[b, I_LOCKED] = 0
@@ -267,7 +300,7 @@ def smooth_sign(x):
 @_jit
 def drag_torque(wt, pv):
     """Drag (N m) of the gearbox's pump and spinning parts at input speed wt (rad/s)."""
-    return (pv[P_DRAG0] + pv[P_DRAG1] * wt / RPM / 1000.0) * smooth_sign(wt)
+    return (pv[P_DRAG0] + pv[P_DRAG1] * wt) * smooth_sign(wt)
 
 
 @_jit
@@ -276,7 +309,7 @@ def road_loads(v, grade, pv):
     cosine of the grade angle."""
     cos_t = 1.0 / math.sqrt(1.0 + grade * grade)
     weight = pv[P_MASS] * pv[P_G]
-    f_roll = pv[P_CRR] * weight * cos_t * smooth_sign(v / V_ROLL)
+    f_roll = pv[P_CRR] * weight * cos_t * smooth_sign(v * PER_V_ROLL)
     f_aero = 0.5 * pv[P_RHO] * pv[P_CD_A] * v * v
     return f_roll, f_aero, weight * grade * cos_t, cos_t
 
@@ -284,9 +317,9 @@ def road_loads(v, grade, pv):
 @_jit
 def driveline_mass(gear, locked, pv, g_ratio, g_inertia):
     """Effective mass (kg): body, four wheels and the rotating driveline reflected."""
-    k = g_ratio[gear - 1] * pv[P_FD] / pv[P_R]
+    k = g_ratio[gear - 1] * pv[P_FD] * pv[P_INV_R]
     rotating = g_inertia[gear - 1] + (pv[P_JE] if locked else 0.0)
-    return pv[P_MASS] + 4.0 * pv[P_JW] / (pv[P_R] * pv[P_R]) + rotating * k * k
+    return pv[P_WHEELS_MASS] + rotating * k * k
 
 
 @_jit
@@ -309,9 +342,7 @@ def plant_step(
     the road's. ``maps`` is the tuple of table arrays packed by :func:`model._pack`."""
     (
         eng_x,
-        eng_full,
-        ct_x,
-        ct_y,
+        eng_map,
         tc_sr,
         tc_cap,
         tc_tr,
@@ -343,7 +374,7 @@ def plant_step(
     v = S[b, S_V]
     # the driven wheels turn faster than the road by the tyre's slip (quasi-static: the
     # slip of the last step's force, growing linearly to peak_slip at the adhesion limit)
-    wt = v * (1.0 + S[b, S_KAPPA]) / pv[P_R] * ratio
+    wt = v * (1.0 + S[b, S_KAPPA]) * pv[P_INV_R] * ratio
 
     # lock-up clutch: commanded closed by the rules below, its capacity ramps up over the
     # engagement time while it slips, and it locks rigidly once the slip is gone; it
@@ -351,13 +382,11 @@ def plant_step(
     closing = (
         not shifting
         and lock_gear[gear - 1] != 0
-        and wt >= pv[P_LOCK_REL] * RPM
-        and (
-            S[b, S_LOCK] > 0.0 or (wt >= pv[P_LOCK_MIN] * RPM and wt >= pv[P_LOCK_SR] * S[b, S_WE])
-        )
+        and wt >= pv[P_LOCK_REL]
+        and (S[b, S_LOCK] > 0.0 or (wt >= pv[P_LOCK_MIN] and wt >= pv[P_LOCK_SR] * S[b, S_WE]))
     )
     if closing:
-        S[b, S_LOCK] = min(S[b, S_LOCK] + dt / pv[P_LOCK_T], 1.0)
+        S[b, S_LOCK] = min(S[b, S_LOCK] + dt * pv[P_LOCK_RATE], 1.0)
     else:
         S[b, S_LOCK] = 0.0
     locked = I[b, I_LOCKED] != 0 and closing
@@ -372,11 +401,10 @@ def plant_step(
         S[b, S_TH] + lag_gain(dt, pv, P_GAIN_E, pv[P_TAU_E]) * (throttle - S[b, S_TH])
     )
     we = S[b, S_WE]
-    rpm = we / RPM
-    th = max(S[b, S_TH], min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - rpm), 0.0), pv[P_IDLE_MAX]))
+    th = max(S[b, S_TH], min(max(pv[P_IDLE_GAIN] * (pv[P_IDLE] - we), 0.0), pv[P_IDLE_MAX]))
     # soft rev limiter: fuel is cut progressively over the band below the limit
-    th *= min(max((pv[P_LIMIT] - rpm) / pv[P_LIMIT_BAND], 0.0), 1.0)
-    t_engine, dte = engine_torque_and_slope(we, th, eng_x, eng_full, ct_x, ct_y)
+    th *= min(max((pv[P_LIMIT] - we) * pv[P_INV_LIMIT_BAND], 0.0), 1.0)
+    t_engine, dte = engine_torque_and_slope(we, th, eng_x, eng_map)
     if locked:
         t_turbine = t_engine
         slip = 0.0
@@ -401,18 +429,17 @@ def plant_step(
     t_in = t_turbine * dip - drag_torque(wt, pv)
     eff = g_eff[gear - 1] * pv[P_FD_EFF]
     t_axle = t_in * ratio * (eff if t_in >= 0.0 else 1.0 / eff)
-    f_drive = t_axle / pv[P_R]
+    f_drive = t_axle * pv[P_INV_R]
 
     # tyres: brake forces per axle, adhesion limit with load transfer (last step's accel)
-    f_bf = 2.0 * pv[P_KF] * p / pv[P_R]
-    f_br = 2.0 * pv[P_KR] * pv[P_REAR_RATIO] * p / pv[P_R]
+    f_bf = pv[P_BRAKE_F] * p
+    f_br = pv[P_BRAKE_R] * p
     m = pv[P_MASS]
-    wheelbase = pv[P_LF] + pv[P_LR]
     f_roll, f_aero, f_grade, cos_t = road_loads(v, grade, pv)
     weight = m * pv[P_G] * cos_t
-    shift_load = m * S[b, S_A] * pv[P_H] / wheelbase
-    n_front = max(weight * pv[P_LR] / wheelbase - shift_load, 0.0)
-    n_rear = max(weight * pv[P_LF] / wheelbase + shift_load, 0.0)
+    shift_load = m * S[b, S_A] * pv[P_H_SHARE]
+    n_front = max(weight * pv[P_FRONT_SHARE] - shift_load, 0.0)
+    n_rear = max(weight * pv[P_REAR_SHARE] + shift_load, 0.0)
     mu = pv[P_MU] * mu_scale
     m_eff = driveline_mass(gear, locked, pv, g_ratio, g_inertia)
     moving = v > V_STOP
@@ -463,6 +490,5 @@ def plant_step(
     O[b, O_W_TURBINE] = wt
     # force the driveline delivers at the wheels: the drive force net of what accelerates
     # the gearbox (and the engine when locked); it moves the body and spins the wheels
-    wheels_body = pv[P_MASS] + 4.0 * pv[P_JW] / (pv[P_R] * pv[P_R])
-    O[b, O_F_WHEELS] = f_tyre - (m_eff - wheels_body) * a
+    O[b, O_F_WHEELS] = f_tyre - (m_eff - pv[P_WHEELS_MASS]) * a
     O[b, O_M_EFF] = m_eff

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from ..units import ms_to_kmh
+from ..units import RPM, kmh_to_ms, ms_to_kmh
 from . import _lower as L
 from . import _plant as K
 from .params import VehicleParams, load_vehicle
@@ -78,7 +78,7 @@ class VehicleState:
 
     @property
     def engine_rpm(self) -> np.ndarray:
-        return self.S[:, K.S_WE] / K.RPM
+        return self.S[:, K.S_WE] / RPM
 
     @property
     def gear(self) -> np.ndarray:
@@ -124,8 +124,8 @@ class Vehicle:
         # lower controller's drive/brake switch; a uniform grid, which the controller
         # indexes by division (a search through 501 knots cost more than the whole plant)
         wt = np.linspace(0.0, 1000.0, 501)
-        ct = np.array([L.coast_torque(w, self.pv, *self.maps[:7]) for w in wt])
-        self.coast = (wt, ct)
+        ct = np.array([L.coast_torque(w, self.pv, *self.maps[:5]) for w in wt])
+        self.coast = (wt, with_slopes(wt, ct))
 
     @property
     def n_gears(self) -> int:
@@ -149,7 +149,7 @@ class Vehicle:
         g = np.asarray(gear, dtype=int)
         ratio = np.asarray(tr.ratios)[g - 1] * tr.final_drive
         wt = v / p.wheels.rolling_radius * ratio
-        rpm = np.clip(wt / K.RPM, eng.speed_rpm[0], eng.limiter_rpm)
+        rpm = np.clip(wt / RPM, eng.speed_rpm[0], eng.limiter_rpm)
         torque = np.interp(rpm, eng.speed_rpm, eng.full_load) - (
             tr.drag_torque[0] + tr.drag_torque[1] * rpm / 1000.0
         )
@@ -193,13 +193,13 @@ class Vehicle:
                     gear = g
             wt = v[b] / p.wheels.rolling_radius * tr.ratios[gear - 1] * tr.final_drive
             lockable = gear in p.torque_converter.lockup_gears
-            locked = lockable and wt >= p.torque_converter.lockup_min_rpm * K.RPM
+            locked = lockable and wt >= p.torque_converter.lockup_min_rpm * RPM
             I[b, K.I_GEAR] = gear
             I[b, K.I_SHIFT_FROM] = gear
             I[b, K.I_SHIFT_TO] = gear
             I[b, K.I_LOCKED] = int(locked)
             S[b, K.S_LOCK] = 1.0 if locked else 0.0
-            S[b, K.S_WE] = wt if locked else max(p.engine.idle_rpm * K.RPM, wt)
+            S[b, K.S_WE] = wt if locked else max(p.engine.idle_rpm * RPM, wt)
         Q = np.full((batch, lag), float(brake_pressure))
         return VehicleState(S, I, Q, np.zeros((batch, K.O_N)), np.zeros((batch, L.C_N)))
 
@@ -321,6 +321,27 @@ class Vehicle:
         return Run(t, {name: rec[:, :, k] for k, name in enumerate(CHANNELS)})
 
 
+def with_slopes(xs, ys) -> np.ndarray:
+    """A table for :func:`._plant.interp_both`: the values ``ys`` at knots ``xs`` (row 0)
+    and the slope of the segment each knot starts (row 1; 0 at the last)."""
+    xs = np.asarray(xs, dtype=float)
+    ys = np.asarray(ys, dtype=float)
+    return np.vstack([ys, np.append(np.diff(ys) / np.diff(xs), 0.0)])
+
+
+def _derive(pv: np.ndarray) -> None:
+    """Fill ``pv``'s derived columns from its parameters: what a step would otherwise
+    divide by, every step."""
+    wheelbase = pv[K.P_LF] + pv[K.P_LR]
+    pv[K.P_INV_R] = 1.0 / pv[K.P_R]
+    pv[K.P_WHEELS_MASS] = pv[K.P_MASS] + 4.0 * pv[K.P_JW] / pv[K.P_R] ** 2
+    pv[K.P_FRONT_SHARE] = pv[K.P_LR] / wheelbase  # static load share of the front axle
+    pv[K.P_REAR_SHARE] = pv[K.P_LF] / wheelbase
+    pv[K.P_H_SHARE] = pv[K.P_H] / wheelbase  # load transfer per unit of m a
+    pv[K.P_BRAKE_F] = 2.0 * pv[K.P_KF] / pv[K.P_R]  # N per MPa, both front wheels
+    pv[K.P_BRAKE_R] = 2.0 * pv[K.P_KR] * pv[K.P_REAR_RATIO] / pv[K.P_R]
+
+
 def _pack(p: VehicleParams):
     """Scalar parameters into one vector, maps into arrays (SI units, rad/s)."""
     pv = np.zeros(K.P_N)
@@ -346,13 +367,13 @@ def _pack(p: VehicleParams):
         (K.P_R, p.wheels.rolling_radius),
         (K.P_JW, p.wheels.spin_inertia),
         (K.P_JE, eng.inertia),
-        (K.P_IDLE, eng.idle_rpm),
-        (K.P_IDLE_GAIN, eng.idle_gain),
+        (K.P_IDLE, eng.idle_rpm * RPM),
+        (K.P_IDLE_GAIN, eng.idle_gain / RPM),
         (K.P_IDLE_MAX, eng.idle_throttle_max),
-        (K.P_LIMIT, eng.limiter_rpm),
+        (K.P_LIMIT, eng.limiter_rpm * RPM),
         (K.P_LOCK_SR, tc.lockup_speed_ratio),
-        (K.P_LOCK_MIN, tc.lockup_min_rpm),
-        (K.P_LOCK_REL, tc.lockup_release_rpm),
+        (K.P_LOCK_MIN, tc.lockup_min_rpm * RPM),
+        (K.P_LOCK_REL, tc.lockup_release_rpm * RPM),
         (K.P_FD, tr.final_drive),
         (K.P_FD_EFF, tr.final_drive_efficiency),
         (K.P_SHIFT_T, tr.shift_time),
@@ -367,16 +388,18 @@ def _pack(p: VehicleParams):
         (K.P_NGEARS, len(tr.ratios)),
         (K.P_TAU_E, eng.torque_time_constant),
         (K.P_DRAG0, tr.drag_torque[0]),
-        (K.P_DRAG1, tr.drag_torque[1]),
+        (K.P_DRAG1, tr.drag_torque[1] / (1000.0 * RPM)),  # per 1000 rpm -> per rad/s
         (K.P_SLIP, p.wheels.peak_slip),
-        (K.P_LIMIT_BAND, eng.limiter_band_rpm),
-        (K.P_LOCK_T, tc.lockup_time),
+        (K.P_INV_LIMIT_BAND, 1.0 / (eng.limiter_band_rpm * RPM)),
+        (K.P_LOCK_RATE, 1.0 / tc.lockup_time),
         (K.P_LOCK_CAP, tc.lockup_capacity),
     ):
         pv[idx] = value
+    _derive(pv)
 
-    def shift_table(rows):  # (gears - 1, throttle points), also for a one-speed box
-        return np.asarray(rows, dtype=float).reshape(len(tr.ratios) - 1, len(tr.schedule_throttle))
+    def shift_table(rows):  # (gears - 1, throttle points) in m/s, also for a one-speed box
+        shape = (len(tr.ratios) - 1, len(tr.schedule_throttle))
+        return kmh_to_ms(rows).reshape(shape)
 
     capacity = 1.0 / np.asarray(tc.capacity_factor) ** 2
     # the capacity falls to zero at the coupling point SR = 1
@@ -384,14 +407,17 @@ def _pack(p: VehicleParams):
     tc_cap = np.append(capacity, 0.0)
     tc_tr = np.append(tc.torque_ratio, tc.torque_ratio[-1])
     lock = np.array([1 if g + 1 in tc.lockup_gears else 0 for g in range(len(tr.ratios))])
+    # both torque curves on the union of their knots: one search finds both (each
+    # stays the same piecewise-linear curve, held flat beyond its own ends)
+    eng_x = np.union1d(eng.speed_rpm, eng.closed_throttle_rpm) * RPM
+    full = np.interp(eng_x, np.asarray(eng.speed_rpm) * RPM, eng.full_load)
+    closed = np.interp(eng_x, np.asarray(eng.closed_throttle_rpm) * RPM, eng.closed_throttle)
     maps = (
-        np.asarray(eng.speed_rpm) * K.RPM,
-        np.asarray(eng.full_load, dtype=float),
-        np.asarray(eng.closed_throttle_rpm) * K.RPM,
-        np.asarray(eng.closed_throttle, dtype=float),
+        eng_x,
+        np.vstack([with_slopes(eng_x, full), with_slopes(eng_x, closed)]),
         tc_sr,
-        tc_cap,
-        tc_tr,
+        with_slopes(tc_sr, tc_cap),
+        with_slopes(tc_sr, tc_tr),
         np.asarray(tr.ratios),
         np.asarray(tr.inertias),
         np.asarray(tr.efficiencies),
@@ -532,7 +558,7 @@ def _record(row, S, I, O, b, throttle_cmd, brake_cmd, a_des):
     row[0] = S[b, K.S_V]
     row[1] = S[b, K.S_X]
     row[2] = O[b, K.O_A]
-    row[3] = S[b, K.S_WE] / K.RPM
+    row[3] = S[b, K.S_WE] / RPM
     row[4] = I[b, K.I_GEAR]
     row[5] = O[b, K.O_SLIP]
     row[6] = I[b, K.I_LOCKED]
@@ -546,7 +572,7 @@ def _record(row, S, I, O, b, throttle_cmd, brake_cmd, a_des):
     row[14] = O[b, K.O_F_AERO]
     row[15] = O[b, K.O_F_GRADE]
     row[16] = O[b, K.O_F_WHEELS]
-    row[17] = O[b, K.O_W_TURBINE] / K.RPM
+    row[17] = O[b, K.O_W_TURBINE] / RPM
     row[18] = throttle_cmd
     row[19] = brake_cmd
     row[20] = a_des
