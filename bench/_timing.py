@@ -13,3 +13,15 @@ def timed(fn, repeats: int) -> float:
         fn()
         best = min(best, time.perf_counter() - t)
     return best
+
+
+def timed_rounds(fns: dict, rounds: int) -> dict:
+    """Best wall time (s) of each of ``fns`` (name -> callable) over ``rounds`` rounds of
+    one call each: side by side, so that the machine's drift falls on all of them."""
+    best = dict.fromkeys(fns, float("inf"))
+    for _ in range(rounds):
+        for name, fn in fns.items():
+            t = time.perf_counter()
+            fn()
+            best[name] = min(best[name], time.perf_counter() - t)
+    return best

@@ -3,11 +3,12 @@
 - ``paper_fc_follow_s``: wall time of ``simulate([paper-fc-follow])`` after warm-up, the
   whole user-level call (settling the car, the run, the DataFrame). Goal < 50 ms.
 - ``batch10000_vehicle_s_per_s``: simulated vehicle-seconds per wall second for 10,000
-  randomised 70 s follow scenarios (metrics-sized record: one sample a second). Goal
-  > 5*10^4 on this 2-core machine.
+  randomised 70 s follow scenarios (metrics-sized record: one sample a second), the
+  best of three runs. Goal > 5*10^4 on this 2-core machine.
 - Beside them, measured in the same run: the same batch with gain tables (241 x 241,
   ``gain_table`` in the settings) instead of exact evaluation, with the fixed-gain PID
-  (no fuzzy engines), which show where the time goes.
+  (no fuzzy engines), which show where the time goes; the three take turns, round by
+  round.
 
 Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
 """
@@ -19,7 +20,7 @@ import json
 import numba
 import numpy as np
 
-from _timing import timed
+from _timing import timed, timed_rounds
 from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.scenario.paper import PAPER
 from fuzzyacc.scenario.scenario import Scenario
@@ -30,6 +31,7 @@ GOAL_SINGLE_S = 0.050
 GOAL_BATCH = 5e4
 BATCH = 10_000
 TABLE_POINTS = 241
+ROUNDS = 3  # the batches' best of three, the three variants taking turns
 
 
 def random_follow(n: int, seed: int = 0) -> list[Scenario]:
@@ -55,13 +57,16 @@ def main() -> None:
     single = timed(lambda: simulate([follow]), 5)
     scenarios = random_follow(BATCH)
     every = 50  # one sample a second
-    run_arrays(scenarios[:200], every=every)
-    run_arrays(scenarios[:200], every=every, fuzzy=False)
-    batch = timed(lambda: run_arrays(scenarios, every=every), 1)
-    batch_pid = timed(lambda: run_arrays(scenarios, every=every, fuzzy=False), 1)
     tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
-    run_arrays(scenarios[:200], every=every, settings=tables)
-    batch_table = timed(lambda: run_arrays(scenarios, every=every, settings=tables), 1)
+    variants = {
+        "exact": lambda n: run_arrays(scenarios[:n], every=every),
+        "table": lambda n: run_arrays(scenarios[:n], every=every, settings=tables),
+        "pid": lambda n: run_arrays(scenarios[:n], every=every, fuzzy=False),
+    }
+    for run in variants.values():
+        run(200)  # compile / load, build the tables
+    best = timed_rounds({k: (lambda r=r: r(BATCH)) for k, r in variants.items()}, ROUNDS)
+    batch, batch_table, batch_pid = best["exact"], best["table"], best["pid"]
     rate = BATCH * DURATION / batch
     result = {
         "paper_fc_follow_s": single,
