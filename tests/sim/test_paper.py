@@ -1,12 +1,9 @@
 """The paper's four tests: our figures beside the paper's, and the fuzzy PID against the
 fixed-gain PID with its base gains (the paper's claim)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from fuzzyacc.control.settings import load_settings
 from fuzzyacc.metrics.compare import fuzzy_vs_pid
 from fuzzyacc.metrics.reference import reference_table
 from fuzzyacc.scenario.library import resolve
@@ -50,35 +47,11 @@ def test_no_collision_and_the_set_speed_never_passed_by_more_than_1_kmh(cases, r
         assert v[reached:].max() <= scenario.set_speed + 1 / 3.6, scenario.name
 
 
-#: Where the fuzzy PID beats the fixed-gain PID (sooner or less overshoot, peak
-#: acceleration not higher). It does not on the follow test: behind a lead pulling away
-#: (Vr > 0) the paper's Figure 13 table lowers Kp, and the spacing error grows more
-#: (README.md, docs/control.md).
-FUZZY_WINS = {
-    "paper-cc-accel": True,
-    "paper-cc-decel": True,
-    "paper-fc-follow": False,
-    "paper-fc-cutin": True,
-}
-
-
-def test_fuzzy_pid_against_the_fixed_gain_pid(cases):
+def test_fuzzy_pid_beats_the_fixed_gain_pid_on_all_four(cases):
+    """The paper's claim: on each test the fuzzy PID settles sooner or overshoots less
+    than the fixed-gain PID with its base gains, without a higher peak acceleration
+    (``metrics.compare.wins``); each FC test by at least 3 % (not a rounding)."""
     table, verdict = fuzzy_vs_pid([s for s, _ in cases])
-    print("\n" + table.to_string(index=False))
-    assert verdict == FUZZY_WINS
-
-
-#: FC settings found by a search over base gains and scales (docs/control.md)
-BEATS_PID = Path(__file__).parents[2] / "examples" / "fc-beats-pid.yaml"
-
-
-def test_with_the_example_settings_the_fuzzy_pid_wins_all_four(cases):
-    """With ``examples/fc-beats-pid.yaml`` the fuzzy PID beats its fixed-gain PID on all
-    four tests, each FC test by at least 3 % in settling or overshoot (not a rounding),
-    and keeps the paper's figures as the shipped settings do."""
-    settings = load_settings(BEATS_PID)
-    scenarios = [s for s, _ in cases]
-    table, verdict = fuzzy_vs_pid(scenarios, settings=settings)
     print("\n" + table.to_string(index=False))
     assert all(verdict.values()), verdict
     for name in ("paper-fc-follow", "paper-fc-cutin"):
@@ -86,5 +59,3 @@ def test_with_the_example_settings_the_fuzzy_pid_wins_all_four(cases):
                 for c in ("fuzzy-pid", "pid"))  # fmt: skip
         sooner = 1 - f.settling_time_s / p.settling_time_s
         assert max(sooner, 1 - f.overshoot / p.overshoot) >= 0.03, name
-    table = reference_table(simulate(scenarios, settings=settings), cases)
-    assert {(r.scenario, r.figure) for r in table.itertuples() if not r.within} == KNOWN_MISSES

@@ -1,27 +1,21 @@
 """Stop and go: the lead brakes at 2 m/s² from 50 km/h to a stop, stands, pulls away."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from fuzzyacc.control.settings import load_settings
 from fuzzyacc.scenario.library import resolve
 from fuzzyacc.sim.closed_loop import simulate
 
 LEAD_STOPS, LEAD_GOES = 11.944, 26.944  # s, from the scenario file
 
 
-#: the FC settings with which the fuzzy PID wins all four paper tests (test_paper.py)
-BEATS_PID = Path(__file__).parents[2] / "examples" / "fc-beats-pid.yaml"
-
-
-@pytest.fixture(scope="module", params=[("paper", None), ("iso15622", None), ("paper", BEATS_PID)])
+#: the fuzzy PID under both profiles, and the fixed-gain PID baseline
+@pytest.fixture(scope="module", params=[("paper", True), ("iso15622", True), ("paper", False)])
 def run(request):
-    profile, settings = request.param
+    profile, fuzzy = request.param
     scenario = resolve("stop-and-go")[0][0]
     assert scenario.lead_speeds[2] == 0.0 and scenario.lead_times[2] == LEAD_STOPS
-    return simulate([scenario], profile=profile, settings=settings and load_settings(settings))
+    return simulate([scenario], profile=profile, fuzzy=fuzzy)
 
 
 def test_stops_two_to_five_metres_behind_without_collision(run):

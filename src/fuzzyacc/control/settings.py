@@ -95,9 +95,9 @@ class ACCSettings(_Strict):
     floor_relaxation: tuple[NonNegative, NonNegative]
     floor_jerk: Positive
     floor_closing_speed: Positive
-    target_hold: NonNegative = 0.5  # s: a lost radar target is held this long
-    target_jump: Positive = 3.0  # m: a range this far off the track is another vehicle
-    floor_lead_braking: NonNegative = 1.5  # m/s²: lead braking from which the stop counts
+    target_hold: NonNegative  # s: a lost radar target is held this long
+    target_jump: Positive  # m: a range this far off the track is another vehicle
+    floor_lead_braking: NonNegative  # m/s²: lead braking from which the stop counts
     gain_table: Annotated[int, Field(ge=0)] = 0  # points per axis; 0: exact evaluation
     source: str = _SHIPPED  # where it was read: engine files are relative to it
 

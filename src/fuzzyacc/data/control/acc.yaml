@@ -28,7 +28,8 @@ safe_distance:
 # Fuzzy PIDs: K = K0 + scale * dK, dK from the fuzzy engine on the normalised universe
 # [-3, 3]; inputs are mapped there by input_scale (quantisation gains), clipped at the
 # ends. The paper gives none of these numbers: they were chosen by a random search over
-# closed-loop runs of the paper's tests and stop and go (docs/control.md) [fit].
+# closed-loop runs of the paper's tests, stop and go and the standard suite
+# (docs/control.md) [fit].
 cruise:                  # CC: speed error e = v_set - v (m/s), its rate ec (m/s^2)
   engine: cc-liu
   input_scale: [0.3, 0.3]        # 10 m/s and 10 m/s^2 reach the universe's ends
@@ -39,9 +40,11 @@ cruise:                  # CC: speed error e = v_set - v (m/s), its rate ec (m/s
   derivative_filter: 0.1         # s: time constant of the measurement filter
 following:               # FC: spacing deviation E2 = d - d_safe (m), Vr = v_lead - v (m/s)
   engine: fc-paper
-  input_scale: [0.0208, 0.208]   # 144 m and 14.4 m/s reach the universe's ends
-  base_gains: [0.0884, 0.0009, 0.468]  # Kp (1/s^2), Ki (1/s^3), Kd (1/s): damping ~0.6
-  output_scale: [0.0071, 0.0001, 0.112]  # at the ends: Kp +-24 %, Ki +-33 %, Kd +-72 %
+  input_scale: [0.02932, 0.7955]  # 102 m and 3.8 m/s reach the universe's ends
+  base_gains: [0.1637, 0.0008795, 0.3646]  # Kp (1/s^2), Ki (1/s^3), Kd (1/s): damping
+                                 # ~0.6 at a 1.5 s time gap (docs/control.md)
+  output_scale: [0.008088, 0.00003254, 0.3870]  # at the ends: Kp +-15 %, Ki +-11 %,
+                                 # Kd +-318 % (clipped at 0): the schedule is mostly Kd
   integral_band: 5.0             # m: the integral acts near the safe distance only
   derivative_filter: 0.3         # s: E2 moves with d_safe(v), so with every gear shift's
                                  # speed wobble; 0.3 s keeps most of it out of the command
@@ -76,7 +79,7 @@ floor_jerk: 2.5                # m/s^3
 # gap behind where the lead will stop. It binds when the host comes in fast on a lead
 # braking to a stop (a gap closed at speed, US06's last stop); below the threshold the
 # lead's own braking (relaxed as above) is the need, as in steady following [est]
-floor_lead_braking: 1.5        # m/s^2
+floor_lead_braking: 1.0        # m/s^2
 # target track: a target the radar loses (a dropout, a glint) is held this long, its
 # range extrapolated with its last range rate, before the ACC goes back to cruise, as
 # production radars track targets through short losses [est]
