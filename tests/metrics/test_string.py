@@ -61,8 +61,8 @@ def test_sinusoid_amplitude_is_exact():
 
 def test_frequency_test_agrees_with_the_linear_spacing_loop():
     """With a = kp*e + kd*de/dt on e = gap - (d0 + h*v), the car-to-car gain exceeds 1
-    at low frequency unless kp*h^2 >= 2; the shipped gains (kp = 0.164 /s², h = 1.5 s)
-    give 0.37, so the gain must pass 1 at low frequency and fall well below it at
+    at low frequency unless kp*h^2 >= 2; the shipped gains (kp = 0.078 /s², h = 1.5 s)
+    give 0.18, so the gain must pass 1 at low frequency and fall well below it at
     0.2 Hz, where the car's own lag filters the lead's motion."""
     s = shipped_settings()
     kp = s.following.base_gains[0]

@@ -40,11 +40,11 @@ cruise:                  # CC: speed error e = v_set - v (m/s), its rate ec (m/s
   derivative_filter: 0.1         # s: time constant of the measurement filter
 following:               # FC: spacing deviation E2 = d - d_safe (m), Vr = v_lead - v (m/s)
   engine: fc-paper
-  input_scale: [0.02932, 0.7955]  # 102 m and 3.8 m/s reach the universe's ends
-  base_gains: [0.1637, 0.0008795, 0.3646]  # Kp (1/s^2), Ki (1/s^3), Kd (1/s): damping
-                                 # ~0.6 at a 1.5 s time gap (docs/control.md)
-  output_scale: [0.008088, 0.00003254, 0.3870]  # at the ends: Kp +-15 %, Ki +-11 %,
-                                 # Kd +-318 % (clipped at 0): the schedule is mostly Kd
+  input_scale: [0.01813, 0.02713]  # 165 m and 111 m/s reach the universe's ends
+  base_gains: [0.07779, 0.001651, 0.3312]  # Kp (1/s^2), Ki (1/s^3), Kd (1/s): damping
+                                 # ~0.66 at a 1.5 s time gap (docs/control.md)
+  output_scale: [0.001068, 0.00007595, 0.3445]  # at the ends: Kp +-4 %, Ki +-14 %,
+                                 # Kd +-312 % (clipped at 0): the schedule is mostly Kd
   integral_band: 5.0             # m: the integral acts near the safe distance only
   derivative_filter: 0.3         # s: E2 moves with d_safe(v), so with every gear shift's
                                  # speed wobble; 0.3 s keeps most of it out of the command
@@ -92,6 +92,6 @@ target_jump: 3.0               # m
 # fuzzy evaluation in the closed loop: 0 evaluates the engines exactly (exact centroids)
 # at every step; N >= 2 interpolates their outputs bilinearly on an N x N table over the
 # input universes instead, about 3 times faster for large batches. At 241 points the
-# paper's tests stay within 0.003 km/h and 0.003 m/s^2 of exact evaluation
+# paper's tests stay within 0.005 km/h and 0.003 m/s^2 of exact evaluation
 # (tests/sim/test_gain_table.py); results are always reported from exact evaluation.
 gain_table: 0
