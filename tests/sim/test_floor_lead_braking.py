@@ -1,0 +1,51 @@
+"""The kinematic floor's stopping need behind a lead braking gently to a stop from high
+speed: the case a sweep found (docs/control.md, the kinematic floor)."""
+
+import numpy as np
+import pytest
+
+from fuzzyacc.control.settings import settings_from_mapping, shipped_settings
+from fuzzyacc.scenario.files import load_scenario_file
+from fuzzyacc.sim.closed_loop import simulate
+
+#: (lead braking m/s², lead km/h, host km/h): leads faster than the host at the start
+#: that brake to a stop at 1.1-1.5 m/s², the host closing in at its 110 km/h set speed
+CASES = [(1.41, 115.9, 55.8), (1.29, 127.9, 66.0), (1.25, 125.2, 69.1), (1.48, 120.0, 80.0)]
+
+
+@pytest.fixture(scope="module")
+def scenarios(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("floor")
+    out = []
+    for i, (rate, lead, host) in enumerate(CASES):
+        f = folder / f"gentle-stop-{i}.yaml"
+        f.write_text(
+            f"duration_s: 55\nhost: {{speed_kmh: {host}, set_speed_kmh: 110, profile: iso15622}}\n"
+            f"lead:\n  gap_m: safe\n  speed_kmh: {lead}\n"
+            f"  events: [{{at_s: 10, brake: {{rate_ms2: {rate}, to_kmh: 0}}}}]\n"
+        )
+        out.append(load_scenario_file(f)[0])
+    return out
+
+
+def _stopped_gaps(runs, scenarios):
+    gaps = []
+    for s in scenarios:
+        run = runs[runs.scenario == s.name]
+        assert run.speed.iloc[-1] == 0.0 and run.lead_speed.iloc[-1] == 0.0, s.name
+        gaps.append(float(np.nanmin(run.gap)))
+    return np.array(gaps)
+
+
+def test_stops_behind_a_lead_braking_gently_to_a_stop(scenarios):
+    assert shipped_settings().floor_lead_braking <= min(rate for rate, _, _ in CASES)
+    gaps = _stopped_gaps(simulate(scenarios, profile="iso15622"), scenarios)
+    assert (gaps >= 2.0).all(), gaps
+
+
+def test_without_the_stopping_need_below_1_5_ms2_the_host_runs_into_them(scenarios):
+    """With the threshold it had, the relaxed needs brake too late: every one comes
+    closer than 2 m, and one collides."""
+    before = settings_from_mapping({"floor_lead_braking": 1.5}, "floor 1.5")
+    gaps = _stopped_gaps(simulate(scenarios, profile="iso15622", settings=before), scenarios)
+    assert (gaps < 2.0).all() and (gaps < 0.0).any(), gaps
