@@ -91,7 +91,8 @@ target_hold: 0.5               # s
 target_jump: 3.0               # m
 # fuzzy evaluation in the closed loop: 0 evaluates the engines exactly (exact centroids)
 # at every step; N >= 2 interpolates their outputs bilinearly on an N x N table over the
-# input universes instead, about 3 times faster for large batches. At 241 points the
-# paper's tests stay within 0.005 km/h and 0.003 m/s^2 of exact evaluation
-# (tests/sim/test_gain_table.py); results are always reported from exact evaluation.
+# input universes instead, about a fifth faster for large batches (docs/control.md#time).
+# At 241 points the paper's tests stay within 0.005 km/h and 0.003 m/s^2 of exact
+# evaluation (tests/sim/test_gain_table.py); results are always reported from exact
+# evaluation.
 gain_table: 0
