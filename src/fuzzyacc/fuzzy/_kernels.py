@@ -726,7 +726,9 @@ def _renamed(func, name):
     return clone
 
 
-fast_eval_serial = _jit(_fast_eval)
+# with numba's runtime even when called from a kernel built without (the closed loop's):
+# it allocates its work arrays; a flag left unset would be inherited from the caller
+fast_eval_serial = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=True)(_fast_eval)
 fast_eval_parallel = nb.njit(cache=True, nogil=True, parallel=True, error_model="numpy")(
     _renamed(_fast_eval, "_fast_eval_parallel")
 )

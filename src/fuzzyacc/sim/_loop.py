@@ -163,27 +163,41 @@ def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv
             P.plant_step(b, S, I, Q, O, th, pc, grade, adhesion, dt, pv, maps)
 
 
+def loop_scratch(bounds, first, nbuf):
+    """The work arrays of :func:`closed_loop` for the chunks ``bounds`` (made here, not in
+    the kernel: it runs without numba's runtime): per row, the engines' inputs and
+    outputs, ``a_des`` and the radar's latency buffers; per vehicle (``first``), its
+    knot, offset and entry flag; per chunk, ``W`` and ``U``."""
+    rows = int(bounds[-1])
+    chunks = bounds.size - 1
+    widest = int(np.diff(bounds).max())
+    _, knot, offset, appeared, buf_r, buf_v = sense_scratch(rows, int(first[rows]), nbuf)
+    engines = tuple(np.zeros((rows, k)) for k in (2, 2, 3, 3))  # xcc, xfc, dkcc, dkfc
+    per_chunk = (np.zeros((chunks, W_N, widest)), np.zeros((chunks, U_N, widest)))
+    return (*engines, np.zeros(rows), *per_chunk, knot, offset, appeared, buf_r, buf_v)
+
+
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
                  cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead,
                  Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
-                 bounds, nbuf, rec):  # fmt: skip
+                 bounds, work, rec):  # fmt: skip
     for ch in nb.prange(bounds.shape[0] - 1):
         lo = bounds[ch]
         hi = bounds[ch + 1]
-        m = hi - lo
-        nv = first[hi] - first[lo]
-        xcc = np.zeros((m, 2))
-        xfc = np.zeros((m, 2))
-        dkcc = np.zeros((m, 3))
-        dkfc = np.zeros((m, 3))
-        a_des = np.empty(m)
-        W = np.zeros((W_N, m))
-        U = np.zeros((U_N, m))
-        knot = np.zeros(nv, dtype=np.int64)
-        offset = np.zeros(nv)
-        appeared = np.zeros(nv, dtype=np.bool_)
-        buf_r = np.full((m, nbuf), NO_TARGET)
-        buf_v = np.zeros((m, nbuf))
+        vlo = first[lo]
+        vhi = first[hi]
+        xcc = work[0][lo:hi]
+        xfc = work[1][lo:hi]
+        dkcc = work[2][lo:hi]
+        dkfc = work[3][lo:hi]
+        a_des = work[4][lo:hi]
+        W = work[5][ch]
+        U = work[6][ch]
+        knot = work[7][vlo:vhi]
+        offset = work[8][vlo:vhi]
+        appeared = work[9][vlo:vhi]
+        buf_r = work[10][lo:hi]
+        buf_v = work[11][lo:hi]
         for i in range(n_steps):
             _sense(i, i * control_dt, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in,
                    veh_out, first, ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
@@ -202,8 +216,16 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_m
 # prange as a kernel whose arrays are declared not to alias, and without that promise
 # every store into the state forces the plant's parameters to be read again (measured:
 # a plant step about 300 ns in a serial build, 60 ns in this one). The promise holds:
-# every array written (state, record) is an array of its own
-closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)(_closed_loop)
+# every array written (state, record, work arrays) is an array of its own.
+# And without numba's runtime (``_nrt=False``): with it, every array handed to an inlined
+# helper (the plant's tables, at each lookup) is reference counted, an atomic add on a
+# count both threads share, and a call that makes the registers holding the step's
+# values spill; some 200 of them per control step (measured: 7.6 % of the run in the
+# counting alone, 21-24 % faster without). Hence the work arrays come from the caller
+# (:func:`loop_scratch`); the fuzzy engine keeps its runtime (it asks for it)
+closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True, _nrt=False)(
+    _closed_loop
+)
 
 
 @_fn

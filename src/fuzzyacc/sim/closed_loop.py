@@ -33,7 +33,7 @@ from ..scenario._kernels import (
 )
 from ..scenario.lead import Lead
 from ..vehicle import DEFAULT_DT, Vehicle
-from ._loop import CHANNELS, N_CH, closed_loop
+from ._loop import CHANNELS, N_CH, closed_loop, loop_scratch
 
 PARALLEL_FROM = 64  # scenarios from which running on several threads pays
 
@@ -189,7 +189,7 @@ def run_arrays(
     closed_loop(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
            lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead,
            bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt, car._pv(bt.dt), car.lv, car.maps,
-           car.coast, every, bounds, bt.nbuf, bt.rec)  # fmt: skip
+           car.coast, every, bounds, loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
     return bt.t(), bt.rec
 
 
