@@ -77,3 +77,8 @@ class Scenario:
         lead = OtherVehicle(list(self.lead_times), list(self.lead_speeds), self.lead_gap0,
                             self.lead_in, self.lead_out, "lead")  # fmt: skip
         return [lead, *self.others]
+
+    @property
+    def n_vehicles(self) -> int:
+        """How many :meth:`vehicles` there are (without making them)."""
+        return 1 + len(self.others)

@@ -68,7 +68,7 @@ def lead_of(scenarios, d_start) -> Lead:
 
 def _first(scenarios) -> np.ndarray:
     """Index of each scenario's first vehicle in :func:`lead_of`'s rows, and the end."""
-    return np.cumsum([0] + [len(s.vehicles()) for s in scenarios]).astype(np.int64)
+    return np.cumsum([0] + [s.n_vehicles for s in scenarios]).astype(np.int64)
 
 
 def _road(scenarios):

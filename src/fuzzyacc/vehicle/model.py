@@ -182,24 +182,19 @@ class Vehicle:
         S[:, K.S_P] = brake_pressure
         S[:, K.S_SINCE_SHIFT] = p.transmission.min_time_between_shifts
         tr = p.transmission
-        light = np.interp(0.25, tr.schedule_throttle, np.arange(len(tr.schedule_throttle)))
-        for b in range(batch):
-            gear = 1
-            for g in range(2, self.n_gears + 1):  # highest gear not due to downshift
-                down = np.interp(
-                    light, np.arange(len(tr.schedule_throttle)), tr.downshift_kmh[g - 2]
-                )
-                if ms_to_kmh(v[b]) > down:
-                    gear = g
-            wt = v[b] / p.wheels.rolling_radius * tr.ratios[gear - 1] * tr.final_drive
-            lockable = gear in p.torque_converter.lockup_gears
-            locked = lockable and wt >= p.torque_converter.lockup_min_rpm * RPM
-            I[b, K.I_GEAR] = gear
-            I[b, K.I_SHIFT_FROM] = gear
-            I[b, K.I_SHIFT_TO] = gear
-            I[b, K.I_LOCKED] = int(locked)
-            S[b, K.S_LOCK] = 1.0 if locked else 0.0
-            S[b, K.S_WE] = wt if locked else max(p.engine.idle_rpm * RPM, wt)
+        knots = np.arange(len(tr.schedule_throttle))
+        light = np.interp(0.25, tr.schedule_throttle, knots)
+        gear = np.ones(batch, dtype=np.int64)
+        for g in range(2, self.n_gears + 1):  # highest gear not due to downshift
+            gear[ms_to_kmh(v) > np.interp(light, knots, tr.downshift_kmh[g - 2])] = g
+        wt = v / p.wheels.rolling_radius * np.asarray(tr.ratios)[gear - 1] * tr.final_drive
+        lockable = np.isin(gear, p.torque_converter.lockup_gears)
+        locked = lockable & (wt >= p.torque_converter.lockup_min_rpm * RPM)
+        for col in (K.I_GEAR, K.I_SHIFT_FROM, K.I_SHIFT_TO):
+            I[:, col] = gear
+        I[:, K.I_LOCKED] = locked
+        S[:, K.S_LOCK] = np.where(locked, 1.0, 0.0)
+        S[:, K.S_WE] = np.where(locked, wt, np.maximum(p.engine.idle_rpm * RPM, wt))
         Q = np.full((batch, lag), float(brake_pressure))
         return VehicleState(S, I, Q, np.zeros((batch, K.O_N)), np.zeros((batch, L.C_N)))
 
@@ -433,7 +428,10 @@ def _pack(p: VehicleParams):
     return pv, maps, lv
 
 
-_njit = nb.njit(cache=True, nogil=True, error_model="numpy")
+# without numba's runtime: these only step arrays they are given, and with it every
+# array handed to the inlined plant is reference counted at each table lookup (see
+# :mod:`fuzzyacc.sim._loop`)
+_njit = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
 
 
 @_njit
@@ -496,7 +494,7 @@ def _command_batch(
         )
 
 
-@nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
+@nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True, _nrt=False)
 def _run_kernel(
     S,
     I,
