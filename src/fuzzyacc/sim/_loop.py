@@ -220,9 +220,9 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_m
 # And without numba's runtime (``_nrt=False``): with it, every array handed to an inlined
 # helper (the plant's tables, at each lookup) is reference counted, an atomic add on a
 # count both threads share, and a call that makes the registers holding the step's
-# values spill; some 200 of them per control step (measured: 7.6 % of the run in the
-# counting alone, 21-24 % faster without). Hence the work arrays come from the caller
-# (:func:`loop_scratch`); the fuzzy engine keeps its runtime (it asks for it)
+# values spill; the loop's body held some 200 such calls (measured: 7.6 % of the run in
+# the counting alone, 21-24 % faster without). Hence the work arrays come from the
+# caller (:func:`loop_scratch`); the fuzzy engine keeps its runtime (it asks for it)
 closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True, _nrt=False)(
     _closed_loop
 )
