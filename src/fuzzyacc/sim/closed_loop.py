@@ -186,10 +186,16 @@ def run_arrays(
     nchunks = min(b, 8 * numba.get_num_threads()) if b >= PARALLEL_FROM else 1
     bounds = chunk_bounds(bt.ahead, nchunks)
     s, acc, lead, car = bt.state, bt.acc, bt.lead, bt.car
-    closed_loop(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans, lead.times,
-           lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead,
-           bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt, car._pv(bt.dt), car.lv, car.maps,
-           car.coast, every, bounds, loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
+    # the threads take the chunks one at a time rather than half each: on a shared
+    # machine one core may run slower, and the other then takes more (measured: 3 % faster
+    # on average over six interleaved pairs of runs; the chunks are independent, so the
+    # results are the same to the bit)
+    with numba.parallel_chunksize(1):
+        closed_loop(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans,
+                    lead.times, lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out,
+                    bt.first, bt.ahead, bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt,
+                    car._pv(bt.dt), car.lv, car.maps, car.coast, every, bounds,
+                    loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
     return bt.t(), bt.rec
 
 
