@@ -172,9 +172,9 @@ def loop_scratch(bounds, first, nbuf):
     chunks = bounds.size - 1
     widest = int(np.diff(bounds).max())
     _, knot, offset, appeared, buf_r, buf_v = sense_scratch(rows, int(first[rows]), nbuf)
-    engines = tuple(np.zeros((rows, k)) for k in (2, 2, 3, 3))  # xcc, xfc, dkcc, dkfc
     per_chunk = (np.zeros((chunks, W_N, widest)), np.zeros((chunks, U_N, widest)))
-    return (*engines, np.zeros(rows), *per_chunk, knot, offset, appeared, buf_r, buf_v)
+    # xcc, xfc, dkcc, dkfc (those of step_rows), a_des, W, U, then the sensing half's
+    return (*C.scratch(rows), np.zeros(rows), *per_chunk, knot, offset, appeared, buf_r, buf_v)
 
 
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
@@ -186,7 +186,7 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_m
         hi = bounds[ch + 1]
         vlo = first[lo]
         vhi = first[hi]
-        xcc = work[0][lo:hi]
+        xcc = work[0][lo:hi]  # in the order of loop_scratch
         xfc = work[1][lo:hi]
         dkcc = work[2][lo:hi]
         dkfc = work[3][lo:hi]

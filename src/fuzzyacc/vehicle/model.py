@@ -193,7 +193,7 @@ class Vehicle:
         for col in (K.I_GEAR, K.I_SHIFT_FROM, K.I_SHIFT_TO):
             I[:, col] = gear
         I[:, K.I_LOCKED] = locked
-        S[:, K.S_LOCK] = np.where(locked, 1.0, 0.0)
+        S[:, K.S_LOCK] = locked
         S[:, K.S_WE] = np.where(locked, wt, np.maximum(p.engine.idle_rpm * RPM, wt))
         Q = np.full((batch, lag), float(brake_pressure))
         return VehicleState(S, I, Q, np.zeros((batch, K.O_N)), np.zeros((batch, L.C_N)))
