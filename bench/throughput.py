@@ -62,6 +62,19 @@ def ours(n: int, duration: float = DURATION, control_dt: float = 0.02) -> float:
     return n * duration / (time.perf_counter() - start)
 
 
+def peak_rss_mb() -> float:
+    """This process's own peak resident memory (MB): ``VmHWM``, which starts afresh at
+    exec. On Linux ``ru_maxrss`` keeps across the exec the peak of the bench's forked
+    copy, so the small batches showed the bench's own memory at the fork."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024  # kB
+    except OSError:  # not Linux
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 / 1024  # bytes on macOS
+
+
 def _child(n: int) -> dict:
     """``ours(n)`` in a fresh process: its rate and its peak resident memory."""
     out = subprocess.run([sys.executable, __file__, "--child", str(n)], check=True,
@@ -138,7 +151,6 @@ if __name__ == "__main__":
     if sys.argv[1:2] == ["--child"]:
         n = int(sys.argv[2])
         value = ours(n)
-        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # kB on Linux
-        print(json.dumps({"vehicle_s_per_s": value, "peak_rss_mb": peak}))
+        print(json.dumps({"vehicle_s_per_s": value, "peak_rss_mb": peak_rss_mb()}))
     else:
         main("--quick" in sys.argv)
