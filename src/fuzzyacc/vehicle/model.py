@@ -433,7 +433,9 @@ def _pack(p: VehicleParams):
 # array handed to the inlined plant is reference counted at each table lookup (see
 # :mod:`fuzzyacc.sim._loop`)
 _njit = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
-# cars per chunk of a parallel run: few enough for their states to stay in cache
+# cars per chunk of a parallel run (:func:`_run_kernel`): enough for consecutive steps
+# to be of different cars, few enough for a chunk's states to stay in cache, and
+# chunks enough for the threads to share out
 CARS_PER_CHUNK = 64
 
 
