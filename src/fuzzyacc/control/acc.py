@@ -59,6 +59,7 @@ class ACC:
         self.profile = load_profiles(settings)[profile]
         names = [policy] * b if isinstance(policy, str) else list(policy)
         self.policy = SafeDistance.of(names, settings)
+        self._policy_time_gap = self.policy.time_gap
         if time_gap is not None:  # per row, NaN: the policy's own
             tg = np.broadcast_to(np.asarray(time_gap, dtype=float), (b,))
             self.policy = replace(
@@ -87,6 +88,17 @@ class ACC:
     @property
     def set_speed(self) -> np.ndarray:
         return self.R[:, K.R_VSET]
+
+    @set_speed.setter
+    def set_speed(self, value) -> None:
+        """Change the set speed (m/s, one for all or (B,)) between steps."""
+        self.R[:, K.R_VSET] = value
+
+    def set_time_gap(self, time_gap) -> None:
+        """Change the drivers' time-gap settings (s, one for all or (B,); NaN: the
+        policy's own) between steps."""
+        tg = np.broadcast_to(np.asarray(time_gap, dtype=float), self.R[:, K.R_H].shape)
+        self.R[:, K.R_H] = np.where(np.isnan(tg), self._policy_time_gap, tg)
 
     @property
     def following(self) -> np.ndarray:

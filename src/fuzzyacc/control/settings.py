@@ -107,14 +107,22 @@ class ACCSettings(_Strict):
             raise ValueError("gain_table must be 0 (exact) or at least 2 points per axis")
         return self
 
+    def engine_path(self, which: str) -> Path | None:
+        """The engine file of ``cruise`` or ``following`` (relative to the settings
+        file), or None for a built-in engine."""
+        spec = getattr(self, which).engine
+        if Path(spec).suffix.lower() not in (".yaml", ".yml", ".fll", ".fis"):
+            return None
+        return (Path(self.source).parent if self.source != _SHIPPED else Path(".")) / spec
+
     def engine(self, which: str):
         """The fuzzy engine of ``cruise`` or ``following``."""
         from ..fuzzy.io import builtin_engine, load_engine
 
         spec = getattr(self, which).engine
-        if Path(spec).suffix.lower() in (".yaml", ".yml", ".fll", ".fis"):
-            base = Path(self.source).parent if self.source != _SHIPPED else Path(".")
-            engine = load_engine(base / spec)
+        path = self.engine_path(which)
+        if path is not None:
+            engine = load_engine(path)
         else:
             engine = _builtin(spec) if self.source == _SHIPPED else builtin_engine(spec)
         if engine.plan is None or len(engine.inputs) != 2 or len(engine.outputs) != 3:

@@ -38,11 +38,12 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..control.settings import POLICIES, PROFILES
-from ..errors import FormatError
+from ..errors import FormatError, FuzzyaccError
 from ..figures import REFERENCE_KEYS
 from ..files import read_text
 from ..units import kmh_to_ms
 from ..validate import load_yaml, validate
+from ..vehicle.fmu import FmuPlantSpec
 from .behaviour import accelerations, ramps
 from .cycles import CYCLES, drive_cycle
 from .scenario import OtherVehicle, Radar, Scenario
@@ -57,13 +58,24 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+class PlantFmu(_Strict):
+    """A plant FMU as the host (:mod:`fuzzyacc.vehicle.fmu`): ours -> its variables."""
+
+    fmu: str  # relative to this file
+    inputs: dict[str, str]
+    outputs: dict[str, str]
+    parameters: dict[str, float] = {}
+    start_speed: str | None = None  # its parameter that takes the host's start speed
+
+
 class Host(_Strict):
     speed_kmh: NonNegative
     set_speed_kmh: Positive
     policy: Literal[POLICIES] = "constant-time-gap"
     time_gap_s: Annotated[float, Field(ge=0.5, le=5)] | None = None  # the policy's otherwise
     profile: Literal[PROFILES] | None = None  # saturation; the run's otherwise
-    vehicle: str | None = None  # a vehicle file (relative to this file) or built-in name
+    # a vehicle file (relative to this file), a built-in name, or a plant FMU
+    vehicle: str | PlantFmu | None = None
 
 
 class Run(_Strict):
@@ -367,6 +379,20 @@ def _vehicle(spec: str):
     return load_vehicle(spec)
 
 
+def _plant_fmu(spec: PlantFmu, base: Path | None, where) -> FmuPlantSpec:
+    """The host's plant FMU, its file found and its mapping checked against it."""
+    path = Path(spec.fmu) if base is None else base / spec.fmu
+    if not path.is_file():
+        raise FormatError(where, None, f"host.vehicle.fmu: no such file {spec.fmu}")
+    plant = FmuPlantSpec(str(path), tuple(spec.inputs.items()), tuple(spec.outputs.items()),
+                         tuple(spec.parameters.items()), spec.start_speed)  # fmt: skip
+    try:
+        plant.check()
+    except FuzzyaccError as err:
+        raise FormatError(where, None, f"host.vehicle.{err}") from None
+    return plant
+
+
 def parse_scenario(data, where, default_name: str, base: Path | None = None,
                    seed: int | None = None):  # fmt: skip
     """A validated :class:`Scenario` (SI) and its reference figures, from a mapping;
@@ -385,6 +411,9 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
         times, speeds = _behaviour(v, spec.duration_s, base, where, at)
         others.append(OtherVehicle(times, speeds, gap0, t_in, t_out, v.name or at))
     vehicle = spec.host.vehicle
+    plant_fmu = None
+    if isinstance(vehicle, PlantFmu):
+        plant_fmu, vehicle = _plant_fmu(vehicle, base, where), None
     if vehicle is not None:
         if base is not None and (base / vehicle).exists():
             vehicle = str(base / vehicle)
@@ -411,6 +440,7 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
         profile=spec.host.profile,
         control_dt=1.0 / spec.run.control_rate_hz,
         time_gap=spec.host.time_gap_s,
+        plant_fmu=plant_fmu,
     )
     if others:
         lead = others[0]

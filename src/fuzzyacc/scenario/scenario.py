@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..vehicle.fmu import FmuPlantSpec
+
 
 @dataclass(frozen=True)
 class OtherVehicle:
@@ -67,6 +69,12 @@ class Scenario:
     profile: str | None = None  # saturation profile; the run's if None
     control_dt: float | None = None  # s; the run's if None
     time_gap: float | None = None  # s: overrides the policy's time gap
+    plant_fmu: FmuPlantSpec | None = None  # the host is this plant FMU, not our car
+
+    def grade_at(self, position) -> np.ndarray:
+        """Grade (rise over run) at ``position`` (m driven): piecewise linear between the
+        road's knots, held beyond them."""
+        return np.interp(position, self.road_x, self.road_grade)
 
     @property
     def has_lead(self) -> bool:

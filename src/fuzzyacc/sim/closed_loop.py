@@ -218,6 +218,9 @@ def simulate(
     are the controller's (:func:`fuzzyacc.control.settings.load_settings`); ``ahead``
     makes platoons (:func:`run_arrays`; one batch).
 
+    A scenario whose host is a plant FMU (``plant_fmu``) runs against it
+    (:mod:`.fmu_plant`), with ``controller`` or the ACC ``fuzzy`` chooses.
+
     ``controller`` (a name of :data:`fuzzyacc.control.registry.CONTROLLERS`) runs that
     controller in the loop stepped from Python (:mod:`.stepped`; ``fuzzy`` is then
     unused), timed: ``frame.attrs["step_cost_us"]`` is the mean wall time of its step
@@ -228,16 +231,26 @@ def simulate(
     scenarios = list(scenarios)
     groups: dict[tuple, list[int]] = {}
     for i, s in enumerate(scenarios):
-        key = (s.vehicle, s.profile or profile, s.control_dt or control_dt)
+        key = (s.vehicle, s.profile or profile, s.control_dt or control_dt, s.plant_fmu)
         groups.setdefault(key, []).append(i)
     if ahead is not None and len(groups) > 1:
         raise ValueError("a platoon's scenarios must share vehicle, profile and control rate")
+    if ahead is not None and any(s.plant_fmu for s in scenarios):
+        raise ValueError("a platoon runs on our car, not on a plant FMU")
     frames: list = [None] * len(scenarios)
     spent = steps = 0.0
-    for (vehicle, prof, dt), rows in groups.items():
+    for (vehicle, prof, dt, plant_fmu), rows in groups.items():
         batch = [scenarios[i] for i in rows]
         the_car = car if vehicle is None else _car(vehicle)
         extra = {}
+        if plant_fmu is not None:  # one at a time: an FMU runs once at a time
+            from .fmu_plant import run_fmu_plant
+
+            name = controller or ("fuzzy-pid" if fuzzy else "pid")
+            for i, s in zip(rows, batch, strict=True):
+                t, rec = run_fmu_plant(s, name, dt, prof, the_car, settings)
+                frames[i] = run_frame(s, t, rec[0])
+            continue
         if controller is None:
             t, rec = run_arrays(batch, dt, prof, fuzzy, the_car, settings=settings, ahead=ahead)
         else:
@@ -247,14 +260,16 @@ def simulate(
                                               settings=settings, ahead=ahead)  # fmt: skip
             spent, steps = spent + cost * rec.shape[0] * t.size, steps + rec.shape[0] * t.size
         for j, (i, s) in enumerate(zip(rows, batch, strict=True)):
-            frames[i] = _frame(s, t, rec[j], {k: v[j] for k, v in extra.items()})
+            frames[i] = run_frame(s, t, rec[j], {k: v[j] for k, v in extra.items()})
     frame = pd.concat(frames, ignore_index=True)
-    if controller is not None:
+    if controller is not None and steps:
         frame.attrs["step_cost_us"] = 1e6 * spent / steps
     return frame
 
 
-def _frame(s, t, rec, extra=None):
+def run_frame(s, t, rec, extra=None):
+    """One scenario's record ``rec`` (N, len(CHANNELS)) at ``t`` as :func:`simulate`'s
+    DataFrame rows (``extra``: more channels by name)."""
     import pandas as pd
 
     keep = t < s.duration - 1e-9

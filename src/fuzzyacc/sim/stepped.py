@@ -17,20 +17,9 @@ import time
 import numpy as np
 
 from ..control.registry import make_controller
-from ._loop import (
-    U_DSAFE,
-    U_FOLLOW,
-    U_HOLD,
-    U_N,
-    W_A,
-    W_RATE,
-    W_RNG,
-    W_V,
-    act_step,
-    sense_scratch,
-    sense_step,
-)
+from ._loop import U_DSAFE, U_FOLLOW, U_HOLD, U_N, act_step
 from .closed_loop import Batch
+from .sensing import Sensing
 
 
 def run_stepped(
@@ -56,22 +45,21 @@ def run_stepped(
                                      [s.policy for s in bt.scenarios], bt.time_gaps,
                                      settings)  # fmt: skip
     b = bt.rec.shape[0]
-    W, knot, offset, appeared, buf_r, buf_v = sense_scratch(b, int(bt.first[-1]), bt.nbuf)
+    sensing = Sensing(bt)
+    W = sensing.W
     U = np.zeros((U_N, b))
     extra = {k: np.full(bt.rec.shape[:2], np.nan) for k in getattr(controller, "channels", ())}
-    s, lead, car = bt.state, bt.lead, bt.car
+    s, car = bt.state, bt.car
     pv = car._pv(bt.dt)
     spent = 0.0
     warm = copy.deepcopy(controller)  # compiled on first use: a copy takes that step
     for i in range(bt.n):
-        sense_step(i, i * control_dt, s.S, lead.times, lead.speeds, lead._travelled, lead.gap0,
-                   lead.t_in, lead.t_out, bt.first, bt.ahead, bt.rd, W, knot, offset, appeared,
-                   buf_r, buf_v)  # fmt: skip
+        sensed = sensing.step(i)
         if warm is not None:
-            warm.step(W[W_RNG], W[W_RATE], W[W_V], W[W_A])
+            warm.step(*sensed)
             warm = None
         start = time.perf_counter()
-        a_des = controller.step(W[W_RNG], W[W_RATE], W[W_V], W[W_A])
+        a_des = controller.step(*sensed)
         spent += time.perf_counter() - start
         U[U_DSAFE] = controller.d_safe
         U[U_FOLLOW] = controller.following

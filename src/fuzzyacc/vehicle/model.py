@@ -85,12 +85,33 @@ class VehicleState:
         return self.I[:, K.I_GEAR]
 
     @property
+    def locked(self) -> np.ndarray:
+        """Lock-up clutch closed."""
+        return self.I[:, K.I_LOCKED] != 0
+
+    @property
     def brake_pressure(self) -> np.ndarray:
         """Brake pressure (MPa) after the hydraulic lag."""
         return self.S[:, K.S_P]
 
     def copy(self) -> VehicleState:
         return VehicleState(*(a.copy() for a in (self.S, self.I, self.Q, self.O, self.C)))
+
+    def observe(self, speed, acceleration, position=None, engine_rpm=None, gear=None,
+                locked=None) -> None:  # fmt: skip
+        """Set what the radar and the lower controller read of cars measured elsewhere
+        (a plant FMU's outputs): speed (m/s), acceleration (m/s²), position (m), engine
+        speed (rpm), gear, lock-up closed; each one for all or (B,), None: left as is."""
+        self.S[:, K.S_V] = speed
+        self.S[:, K.S_A] = acceleration
+        if position is not None:
+            self.S[:, K.S_X] = position
+        if engine_rpm is not None:
+            self.S[:, K.S_WE] = np.asarray(engine_rpm, dtype=float) * RPM
+        if gear is not None:
+            self.I[:, K.I_GEAR] = gear
+        if locked is not None:
+            self.I[:, K.I_LOCKED] = np.asarray(locked) != 0
 
 
 @dataclass

@@ -1,0 +1,64 @@
+"""The sensing half of the closed loop stepped from Python, and its record.
+
+:class:`Sensing` runs the compiled sensing of :mod:`._loop` for a :class:`.closed_loop.Batch`
+one control step at a time (the vehicles ahead, the radar with its noise, dropouts and
+latency, all read from the host cars' state ``bt.state``); :func:`record` writes a
+control step of the loop's record from what a loop stepped from Python knows, channel
+by name. The loops around a Python controller (:mod:`.stepped`) and around a plant
+FMU (:mod:`.fmu_plant`, :mod:`fuzzyacc.fmi.cosim`) share them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._loop import (
+    CHANNELS,
+    W_A,
+    W_GAP,
+    W_LEAD_ID,
+    W_RATE,
+    W_RNG,
+    W_V,
+    W_VLEAD,
+    sense_scratch,
+    sense_step,
+)
+
+_COLUMN = {name: k for k, name in enumerate(CHANNELS)}
+
+
+class Sensing:
+    """What the host cars' radars and sensors report, step by step."""
+
+    def __init__(self, bt):
+        self.bt = bt
+        rows = bt.rec.shape[0]
+        self.W, *self._carry = sense_scratch(rows, int(bt.first[-1]), bt.nbuf)
+
+    def step(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Control step ``i``: ``(radar_range, range_rate, speed, acceleration)``, (B,)
+        each (m, m/s, m/s, m/s²; range -1 where the radar sees nothing)."""
+        bt, lead, W = self.bt, self.bt.lead, self.W
+        sense_step(i, i * bt.control_dt, bt.state.S, lead.times, lead.speeds, lead._travelled,
+                   lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead, bt.rd, W,
+                   *self._carry)  # fmt: skip
+        return W[W_RNG], W[W_RATE], W[W_V], W[W_A]
+
+    @property
+    def truth(self) -> dict[str, np.ndarray]:
+        """The record's channels the sensing knows: gap, lead speed, radar range, which
+        vehicle is ahead, the host's speed and acceleration."""
+        W = self.W
+        return {"gap": W[W_GAP], "lead_speed": W[W_VLEAD], "radar_range": W[W_RNG],
+                "lead_id": W[W_LEAD_ID], "speed": W[W_V], "acceleration": W[W_A]}  # fmt: skip
+
+
+def record(rec: np.ndarray, i: int, every: int, channels: dict) -> None:
+    """Write control step ``i`` (every ``every``-th) of ``rec`` (B, N, len(CHANNELS)):
+    ``channels`` by name, (B,) each or one for all."""
+    if i % every:
+        return
+    row = rec[:, i // every]
+    for name, values in channels.items():
+        row[:, _COLUMN[name]] = values
