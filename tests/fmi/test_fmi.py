@@ -12,7 +12,6 @@ import sys
 import textwrap
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 pytest.importorskip("pythonfmu")
@@ -98,47 +97,58 @@ def test_our_acc_against_our_car_fmu_matches_the_native_loop(fmus):
         assert dv_kmh <= 0.1 and dgap <= 0.2, (name, dv_kmh, dgap)
 
 
-def _cosim(fmus, controller: str) -> dict:
+def _cosim(fmus, controller: str, step: float = 0.02, names=PAPER) -> dict:
+    """(a) against (c) at communication ``step``: the largest differences in speed
+    (km/h) and gap (m), compared at the native loop's control steps."""
     return _python(f"""
         import json, numpy as np
         from fuzzyacc.fmi import cosimulate
         from fuzzyacc.scenario.library import resolve
         from fuzzyacc.sim.closed_loop import simulate
         out = {{}}
-        for name in {PAPER!r}:
+        for name in {tuple(names)!r}:
             (sc, _), = resolve(name)
-            a, c = simulate([sc]), cosimulate(sc, {controller!r}, "car.fmu")
+            a = simulate([sc])
+            c = cosimulate(sc, {controller!r}, "car.fmu", step={step!r})
+            c = c.iloc[::round(0.02 / {step!r})]
             gap = np.abs(a.gap.values - c.gap.values)
-            out[name] = [float(np.abs(a.speed - c.speed).max() * 3.6),
+            out[name] = [float(np.abs(a.speed.values - c.speed.values).max() * 3.6),
                          float(np.nanmax(gap)) if np.isfinite(gap).any() else 0.0]
         print(json.dumps(out))
     """, fmus)  # fmt: skip
 
 
 def test_cosimulation_of_both_fmus(fmus):
-    """(a) against (c): the ACC FMU and the car FMU under the master. With the lower
-    controller in the car (the ACC FMU sends a_des) they agree as (b) does; with the
-    lower controller in the ACC FMU it runs at the communication step (50 Hz) instead
-    of the plant's (250 Hz) and the pedals are held over the step: a small difference,
-    stated here (not yet bounded: docs/fmi.md)."""
-    tracked = _cosim(fmus, "acc.fmu")
-    for name, (dv_kmh, dgap) in tracked.items():
+    """(a) against (c): the ACC FMU and the car FMU under the master, on the paper's
+    four tests. With the lower controller in the car (the ACC FMU sends a_des) they
+    agree as (b) does."""
+    for name, (dv_kmh, dgap) in _cosim(fmus, "acc.fmu").items():
         assert dv_kmh <= 0.1 and dgap <= 0.2, (name, dv_kmh, dgap)
-    lower = _cosim(fmus, "acc-lower.fmu")
-    print("lower controller in the ACC FMU, (speed km/h, gap m):", lower)
-    assert max(dv for dv, _ in lower.values()) > 0  # the rate does change the run
-    assert all(np.isfinite(dv) and np.isfinite(dg) for dv, dg in lower.values())
 
 
-@pytest.mark.xfail(strict=True, reason="measured: with driver_override set through fmpy the "
-                   "ACC FMU still commanded -0.85 m/s²; the Boolean input does not reach the "
-                   "model (docs/fmi.md)")  # fmt: skip
+def test_cosimulation_with_the_lower_controller_in_the_acc_fmu(fmus):
+    """With the lower controller in the ACC FMU it runs at the communication step
+    (50 Hz) instead of the plant's step (250 Hz), the pedals held over the step: the
+    paper's four tests stay within (b)'s bounds, and at a communication step equal to
+    the plant's step (the ACC still at 50 Hz) the difference all but vanishes, so the
+    lower controller's rate is the whole of it."""
+    coarse = _cosim(fmus, "acc-lower.fmu")
+    for name, (dv_kmh, dgap) in coarse.items():
+        assert dv_kmh <= 0.1 and dgap <= 0.2, (name, dv_kmh, dgap)
+    assert max(dv for dv, _ in coarse.values()) > 0.01  # the rate does change the run
+    ((dv_fine, _),) = _cosim(fmus, "acc-lower.fmu", 0.004, ("paper-cc-decel",)).values()
+    assert dv_fine < coarse["paper-cc-decel"][0] / 100, (dv_fine, coarse["paper-cc-decel"])
+
+
 def test_controller_fmu_override_and_set_speed(fmus):
+    """The driver's override zeroes the command and reports cruise; on release the ACC
+    re-engages afresh, its command starting again from zero."""
     got = _python("""
         import json
         from fuzzyacc.fmi import FmuPlantSpec, PlantFMU
         from fuzzyacc.fmi.cosim import _ACC_INPUTS, _ACC_OUTPUTS, _same
-        spec = FmuPlantSpec("acc.fmu", _same(_ACC_INPUTS), _same(_ACC_OUTPUTS))
+        spec = FmuPlantSpec("acc.fmu", _same(_ACC_INPUTS + ("driver_override",)),
+                            _same(_ACC_OUTPUTS))
         closing = dict(radar_range=[20.0], range_rate=[-5.0], speed=[25.0], acceleration=[0.0],
                        set_speed=[30.0])
         with PlantFMU(spec) as acc:
@@ -146,13 +156,16 @@ def test_controller_fmu_override_and_set_speed(fmus):
                               acceleration=[0.0], set_speed=[30.0])
             braking = acc.step(0.02, **closing)
             overridden = acc.step(0.02, driver_override=[1.0], **closing)
+            released = acc.step(0.02, driver_override=[0.0], **closing)
         print(json.dumps({k: {n: float(v[0]) for n, v in o.items()}
                           for k, o in (("cruise", cruise), ("braking", braking),
-                                       ("overridden", overridden))}))
+                                       ("overridden", overridden), ("released", released))}))
     """, fmus)  # fmt: skip
     assert got["cruise"]["mode"] == 0 and got["cruise"]["a_des"] > 0  # below the set speed
     assert got["braking"]["mode"] == 1 and got["braking"]["a_des"] < 0
     assert got["overridden"]["a_des"] == 0.0 and got["overridden"]["mode"] == 0
+    assert got["released"]["mode"] == 1
+    assert got["braking"]["a_des"] < got["released"]["a_des"] < 0
 
 
 @pytest.fixture(scope="module")

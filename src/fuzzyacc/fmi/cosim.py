@@ -12,12 +12,11 @@ with ``track_a_des``) tracks it at its own step.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 from ..errors import FuzzyaccError
 from ..sim.closed_loop import Batch, run_frame
-from ..sim.sensing import Sensing, record
+from ..sim.sensing import Sensing, record_command
 from ..vehicle.fmu import FmuPlantSpec, PlantFMU
 
 # our car FMU's variables, as its mapping (:mod:`.slaves`)
@@ -32,25 +31,18 @@ def _same(names) -> tuple[tuple[str, str], ...]:
     return tuple((n, n) for n in names)
 
 
-def _start(controller_fmu, name: str):
-    """The start value (text) of an ACC FMU's parameter ``name``, None if it has none."""
+def _starts(controller_fmu) -> dict[str, str]:
+    """The start values (text) of an ACC FMU's parameters, by name."""
     from fmpy import read_model_description
 
-    for v in read_model_description(str(controller_fmu)).modelVariables:
-        if v.name == name:
-            return str(v.start)
-    return None
+    return {v.name: str(v.start) for v in read_model_description(str(controller_fmu)).modelVariables
+            if v.causality == "parameter"}  # fmt: skip
 
 
-def lower_controller_of(controller_fmu) -> bool:
-    """Whether an ACC FMU of ours was exported with its lower controller."""
-    return str(_start(controller_fmu, "lower_controller")).lower() == "true"
-
-
-def _check_policy(controller_fmu, scenario) -> None:
+def _check_policy(starts: dict, controller_fmu, scenario) -> None:
     """The FMU's safe-distance policy must be the scenario's where it has a vehicle to
     follow (the master sets no String parameter: pythonfmu 0.7's setString crashed)."""
-    policy = _start(controller_fmu, "policy")
+    policy = starts.get("policy")
     if scenario.has_lead and policy not in (None, scenario.policy):
         raise FuzzyaccError(
             f"{Path(controller_fmu).name}: policy {policy}, the scenario's is "
@@ -65,13 +57,14 @@ def cosimulate(scenario, controller_fmu, plant_fmu, step: float = 0.02, settings
     The controller FMU must hold the scenario's safe-distance policy (it is an error
     otherwise); ``settings`` only place a ``safe`` start gap (the FMU holds its own).
     An FMU runs once at a time in a process (:class:`PlantFMU`)."""
-    lower = lower_controller_of(controller_fmu)
+    starts = _starts(controller_fmu)
+    lower = starts.get("lower_controller", "").lower() == "true"
     if not isinstance(plant_fmu, FmuPlantSpec):
         plant_fmu = FmuPlantSpec(str(plant_fmu), _same(_CAR_INPUTS), _same(_CAR_OUTPUTS),
                                  (("track_a_des", float(not lower)),), "initial_speed")  # fmt: skip
     bt = Batch([scenario], step, scenario.profile or "paper", True, None, 1, settings, None)
     gap = scenario.time_gap if scenario.time_gap is not None else 0.0
-    _check_policy(controller_fmu, scenario)
+    _check_policy(starts, controller_fmu, scenario)
     acc_spec = FmuPlantSpec(str(controller_fmu), _same(_ACC_INPUTS), _same(_ACC_OUTPUTS))
     sensing = Sensing(bt)
     with PlantFMU(plant_fmu, scenario.speed0) as plant, PlantFMU(acc_spec) as acc:
@@ -86,13 +79,15 @@ def cosimulate(scenario, controller_fmu, plant_fmu, step: float = 0.02, settings
                            gear=out.get("gear", [1]), engine_speed=out.get("engine_speed", [0]),
                            converter_locked=out.get("converter_locked", [0]))  # fmt: skip
             mode = cmd["mode"]
-            pedals = {"throttle": cmd["throttle"], "brake_pressure": cmd["brake_pressure"]}
-            record(bt.rec, i, 1, sensing.truth | {
+            pedals = (
+                {"throttle": cmd["throttle"], "brake_pressure": cmd["brake_pressure"]}
+                if lower
+                else {}
+            )  # held over the step; else the car tracks a_des
+            record_command(bt.rec, i, 1, sensing, {
                 "a_des": cmd["a_des"], "d_safe": cmd["d_safe"], "following": mode == 1,
-                "holding": mode == 2, "position": out["position"], "gear": out.get("gear", 0.0),
-                **(pedals if lower else {"throttle": math.nan, "brake_pressure": math.nan}),
-            })  # fmt: skip
+                "holding": mode == 2}, out["position"], out.get("gear", 0.0), pedals)  # fmt: skip
             x = out["position"]
             out = plant.step(step, a_des=cmd["a_des"], grade=scenario.grade_at(x),
-                             adhesion=[scenario.adhesion], **(pedals if lower else {}))  # fmt: skip
+                             adhesion=[scenario.adhesion], **pedals)  # fmt: skip
     return run_frame(scenario, bt.t(), bt.rec[0])

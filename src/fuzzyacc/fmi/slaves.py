@@ -103,7 +103,8 @@ class _Described(Fmi2Slave):
 
 class ControllerSlave(_Described):
     """The ACC (upper controller, safe distance, mode switch, saturation) and optionally
-    the lower controller, one car, stepped at its control step."""
+    the lower controller, one car: the ACC at its control step, the lower controller at
+    the communication step where that is shorter."""
 
     description = "fuzzyacc: fuzzy-PID adaptive cruise control (upper and lower controller)"
 
@@ -155,6 +156,7 @@ class ControllerSlave(_Described):
     def exit_initialization_mode(self):
         self._settings = settings_from_mapping(self.settings_data, self._resource("settings.yaml"))
         self._engage()
+        self._next_upper = 0.0  # s: when the ACC runs next (short communication steps)
         self._car = self._state = None
         if self.lower_controller:
             self._car = Vehicle(load_vehicle(self._resource(self.config["vehicle"])))
@@ -166,14 +168,27 @@ class ControllerSlave(_Described):
         self._a_min = self._acc.profile.a_min
 
     def do_step(self, current_time, step_size):
-        for _ in range(max(round(step_size / self.control_step), 1)):
-            self._tick()
+        """Communication steps of whole control steps run the ACC (and lower controller)
+        once per control step; shorter ones run the ACC at its control step, holding
+        ``a_des`` between, and the lower controller at every communication step (the
+        rate our own loop runs it at the plant's step)."""
+        if step_size >= self.control_step * (1 - 1e-9):
+            for _ in range(max(round(step_size / self.control_step), 1)):
+                self._upper()
+                self._lower(self.control_step)
+            return True
+        due = current_time >= self._next_upper - 1e-9 * self.control_step
+        if due:
+            self._next_upper += self.control_step
+        if due or self.driver_override:  # the driver's foot counts at once
+            self._upper()
+        self._lower(step_size)
         return True
 
-    def _tick(self) -> None:
+    def _upper(self) -> None:
         if self.driver_override:
             self._acc = None
-            self.a_des = self.throttle = self.brake_pressure = 0.0
+            self.a_des = 0.0
             self.mode, self.takeover_request = MODE_CC, False
             return
         if self._acc is None:
@@ -188,10 +203,15 @@ class ControllerSlave(_Described):
         closing = max(-self.range_rate, 0.0)
         needed = closing**2 / (2 * self.radar_range) if self.radar_range > 0 else 0.0
         self.takeover_request = bool(self.radar_range >= 0 and needed > -self._a_min)
-        if self._car is not None:
+
+    def _lower(self, dt: float) -> None:
+        """The pedals for ``a_des`` over the next ``dt`` s (the driver's when overriding)."""
+        if self.driver_override:
+            self.throttle = self.brake_pressure = 0.0
+        elif self._car is not None:
             self._state.observe(self.speed, self.acceleration, engine_rpm=self.engine_speed,
                                 gear=self.gear, locked=self.converter_locked)  # fmt: skip
-            th, pb = self._car.command(self._state, self.a_des, self.control_step)
+            th, pb = self._car.command(self._state, self.a_des, dt)
             self.throttle, self.brake_pressure = float(th[0]), float(pb[0])
 
 

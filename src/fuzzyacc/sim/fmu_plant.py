@@ -17,7 +17,7 @@ import numpy as np
 from ..control.registry import make_controller
 from ..vehicle.fmu import PlantFMU
 from .closed_loop import Batch
-from .sensing import Sensing, record
+from .sensing import Sensing, record_command
 
 
 def run_fmu_plant(scenario, controller: str = "fuzzy-pid", control_dt: float = 0.02,
@@ -43,12 +43,9 @@ def run_fmu_plant(scenario, controller: str = "fuzzy-pid", control_dt: float = 0
             if spec.needs_lower:
                 th, pb = bt.car.command(bt.state, a_des, control_dt)
                 pedals = {"throttle": th, "brake_pressure": pb}
-            record(bt.rec, i, every, sensing.truth | {
+            record_command(bt.rec, i, every, sensing, {
                 "a_des": a_des, "d_safe": ctrl.d_safe, "following": ctrl.following,
-                "holding": ctrl.holding, "position": x, "gear": out.get("gear", 0.0),
-                "throttle": pedals.get("throttle", np.nan),
-                "brake_pressure": pedals.get("brake_pressure", np.nan),
-            })  # fmt: skip
+                "holding": ctrl.holding}, x, out.get("gear", 0.0), pedals)  # fmt: skip
             v = out["speed"]
             out = plant.step(control_dt, a_des=a_des, grade=scenario.grade_at(x), adhesion=mu,
                              **pedals)  # fmt: skip

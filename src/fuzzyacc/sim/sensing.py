@@ -62,3 +62,16 @@ def record(rec: np.ndarray, i: int, every: int, channels: dict) -> None:
     row = rec[:, i // every]
     for name, values in channels.items():
         row[:, _COLUMN[name]] = values
+
+
+def record_command(rec, i: int, every: int, sensing: Sensing, command: dict, position, gear,
+                   pedals: dict) -> None:  # fmt: skip
+    """Control step ``i`` of a loop around an FMU: the sensing's channels, ``command``
+    (``a_des``, ``d_safe``, ``following``, ``holding``), where the car is (m), its gear
+    and ``pedals`` (``throttle``, ``brake_pressure``; NaN where the lower controller is
+    not ours)."""
+    record(rec, i, every, sensing.truth | command | {
+        "position": position, "gear": gear,
+        "throttle": pedals.get("throttle", np.nan),
+        "brake_pressure": pedals.get("brake_pressure", np.nan),
+    })  # fmt: skip
