@@ -54,8 +54,9 @@ TEST_WORKERS ?= 2
 test: $(VENV)/.installed $(PEERS)/.installed fuzzylite-tool browser lint
 	$(VENV)/bin/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
+# bench/records.py is no benchmark: it saves and checks records around a refactor
 bench: $(VENV)/.installed $(PEERS)/.installed
-	@for b in bench/*.py; do case $$b in bench/extra.py|bench/_*) continue;; esac; \
+	@for b in bench/*.py; do case $$b in bench/extra.py|bench/records.py|bench/_*) continue;; esac; \
 	  echo "== $$b"; $(VENV)/bin/python $$b || exit 1; done
 
 clean:

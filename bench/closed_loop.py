@@ -61,7 +61,7 @@ def main() -> None:
     variants = {
         "exact": lambda n: run_arrays(scenarios[:n], every=every),
         "table": lambda n: run_arrays(scenarios[:n], every=every, settings=tables),
-        "pid": lambda n: run_arrays(scenarios[:n], every=every, fuzzy=False),
+        "pid": lambda n: run_arrays(scenarios[:n], every=every, controller="pid"),
     }
     for run in variants.values():
         run(200)  # compile / load, build the tables

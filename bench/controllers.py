@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import json
 
-from fuzzyacc.control.registry import CONTROLLERS
+from fuzzyacc.control.registry import names
 from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.scenario.library import resolve
 from fuzzyacc.sim.stepped import run_stepped
@@ -44,7 +44,7 @@ def cost_us(scenarios, name: str, settings=None, repeats: int = 3) -> float:
 
 def figures(scenarios) -> dict:
     tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
-    out = {f"{c.replace('-', '_')}_step_us": cost_us(scenarios, c) for c in CONTROLLERS}
+    out = {f"{c.replace('-', '_')}_step_us": cost_us(scenarios, c) for c in names()}
     out["fuzzy_pid_table_step_us"] = cost_us(scenarios, "fuzzy-pid", tables)
     out["mpc_over_fuzzy_pid"] = out["mpc_step_us"] / out["fuzzy_pid_step_us"]
     out["mpc_over_fuzzy_pid_table"] = out["mpc_step_us"] / out["fuzzy_pid_table_step_us"]

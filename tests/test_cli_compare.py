@@ -9,7 +9,7 @@ import json
 import pytest
 
 from fuzzyacc.cli import main
-from fuzzyacc.control.registry import CONTROLLERS
+from fuzzyacc.control.registry import names
 from fuzzyacc.figures import METRIC_KEYS
 from fuzzyacc.metrics.controllers import METRICS, totals, winners
 from fuzzyacc.scenario.library import GROUPS
@@ -19,7 +19,7 @@ from fuzzyacc.scenario.library import GROUPS
 def compared(tmp_path_factory):
     out = tmp_path_factory.mktemp("compare")
     json_path, report = out / "paper.jsonl", out / "compare.html"
-    argv = ["compare", "--suite", "paper", "--controllers", ",".join(CONTROLLERS), "--json",
+    argv = ["compare", "--suite", "paper", "--controllers", ",".join(names()), "--json",
             str(json_path), "--report", str(report)]  # fmt: skip
     assert main(argv) == 0
     return [json.loads(line) for line in json_path.read_text().splitlines()], report
@@ -28,7 +28,7 @@ def compared(tmp_path_factory):
 def test_json_lines_one_per_scenario_and_controller(compared):
     rows, _ = compared
     pairs = [(r["scenario"], r["controller"]) for r in rows]
-    assert sorted(pairs) == sorted((s, c) for s in GROUPS["paper"] for c in CONTROLLERS)
+    assert sorted(pairs) == sorted((s, c) for s in GROUPS["paper"] for c in names())
     for r in rows:
         assert set(METRIC_KEYS) | {"step_cost_us", "safety_pass", "iso_pass"} <= set(r)
         assert r["step_cost_us"] > 0 and r["collision"] is False

@@ -36,6 +36,23 @@ def test_the_peers_page_python_runs(capsys):
     assert "step_cost_us" in capsys.readouterr().out
 
 
+def test_the_peers_page_own_controller_runs():
+    from fuzzyacc.control.registry import names, unregister
+    from fuzzyacc.scenario.library import resolve
+    from fuzzyacc.sim.closed_loop import simulate
+
+    code = _python_block("peers.md", "A controller of your own")
+    try:
+        exec(compile(code, "docs/peers.md", "exec"), {})
+        assert "constant-gap" in names()
+        frame = simulate([s for s, _ in resolve("paper-fc-follow")], controller="constant-gap")
+        following = frame["mode"] == "FC"
+        assert following.mean() > 0.9 and frame["gap"].min() > 5.0
+        assert (frame.loc[following, "d_safe"] == 20.0).all()
+    finally:
+        unregister("constant-gap")
+
+
 def test_the_sweeps_page_python_runs(tmp_path, monkeypatch, capsys):
     root = DOCS.parent
     (tmp_path / "examples").mkdir()

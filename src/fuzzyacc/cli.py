@@ -198,7 +198,7 @@ def cmd_run(args) -> None:
     runs = simulate(
         [s for s, _ in cases],
         profile=args.profile,
-        fuzzy=args.controller == "fuzzy-pid",
+        controller=args.controller,
         settings=settings,
     )
     rows, computed = [], {}
@@ -269,7 +269,7 @@ def _run_options(args) -> dict:
 
     return {
         "profile": args.profile,
-        "fuzzy": args.controller == "fuzzy-pid",
+        "controller": args.controller,
         "settings": load_settings(args.settings),
     }
 
@@ -365,9 +365,8 @@ def cmd_suite(args) -> None:
     settings = load_settings(args.settings)
     bar, progress = _progress(f"suite {args.suite}")
     try:
-        peer = None if args.controller in ("fuzzy-pid", "pid") else args.controller
-        runs, rows = run_suite([s for s, _ in cases], args.profile, args.controller == "fuzzy-pid",
-                               settings, progress, controller=peer)  # fmt: skip
+        runs, rows = run_suite([s for s, _ in cases], args.profile, args.controller, settings,
+                               progress)  # fmt: skip
     finally:
         if bar is not None:
             bar.stop()
@@ -392,31 +391,33 @@ def cmd_suite(args) -> None:
 
 
 def _controller_list(text: str) -> list[str]:
-    from .control.registry import CONTROLLERS
+    from .control.registry import names as registered
+    from .control.registry import unknown
 
     names = [c.strip() for c in text.split(",") if c.strip()]
     for c in names:
-        if c not in CONTROLLERS:
-            raise UserError(f"--controllers: unknown controller {c!r}; "
-                            f"known: {', '.join(CONTROLLERS)}")  # fmt: skip
+        if c not in registered():
+            raise UserError(unknown(c, "--controllers"))
     if not names or len(set(names)) != len(names):
         raise UserError(f"--controllers: a comma-separated list of distinct names, got {text!r}")
     return names
 
 
 def cmd_compare(args) -> None:
+    from .control.settings import load_settings
     from .metrics.controllers import compare_controllers, totals
     from .scenario.library import resolve
 
     controllers = _controller_list(args.controllers)
+    settings = load_settings(args.settings)
     if args.seed is not None and args.seed < 0:
         raise UserError(f"--seed: must be >= 0, got {args.seed}")
     cases = resolve(args.suite, seed=args.seed)  # every file is checked first
     scenarios = [s for s, _ in cases]
     bar, progress = _progress(f"compare on {args.suite}")
     try:
-        runs, table = compare_controllers(scenarios, controllers, args.profile,
-                                          progress=progress)  # fmt: skip
+        runs, table = compare_controllers(scenarios, controllers, args.profile, settings,
+                                          progress)  # fmt: skip
     finally:
         if bar is not None:
             bar.stop()
@@ -513,8 +514,8 @@ def cmd_platoon(args) -> None:
     if not args.no_frequency:
         from .metrics.string import frequency_response
 
-        options.pop("fuzzy")
-        response = frequency_response(FREQUENCIES_HZ, args.cars, policy=args.policy, **options)
+        compared = tuple(dict.fromkeys(("fuzzy-pid", "pid", options.pop("controller"))))
+        response = frequency_response(FREQUENCIES_HZ, args.cars, compared, args.policy, **options)
     if args.json:
         _write_atomic(Path(args.json), _json_lines([_platoon_json(args, trace, result, response)]))
         print(f"wrote {args.json}")
@@ -604,21 +605,20 @@ def _fmu_arguments(sub) -> None:
     e.set_defaults(func=cmd_fmu_export)
 
 
-def _controller_arguments(p, profile: str = "paper", peers: bool = False) -> None:
+def _controller_arguments(p, profile: str = "paper") -> None:
     p.add_argument(
         "--profile",
         default=profile,
         choices=("paper", "iso15622"),
         help=f"saturation profile (default: {profile}; a scenario's own comes first)",
     )
-    from .control.registry import CONTROLLERS
+    from .control.registry import names
 
     p.add_argument(
         "--controller",
         default="fuzzy-pid",
-        choices=CONTROLLERS if peers else ("fuzzy-pid", "pid"),
-        help="fuzzy-pid (default) or the fixed-gain pid baseline"
-        + (", or a peer: sumo-acc, mpc, idm (docs/peers.md)" if peers else ""),
+        choices=names(),
+        help="fuzzy-pid (default), the fixed-gain pid baseline, or a peer (docs/peers.md)",
     )
     p.add_argument("--settings", help="controller settings file merged over the shipped ones")
 
@@ -678,7 +678,7 @@ def parser() -> argparse.ArgumentParser:
     su.add_argument("suite", help="suite name (standard), group (paper) or folder of files")
     su.add_argument("--json", help="write the figures as JSON Lines, one object per scenario")
     su.add_argument("--report", help="write an HTML report (self-contained)")
-    _controller_arguments(su, profile="iso15622", peers=True)
+    _controller_arguments(su, profile="iso15622")
     su.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
     su.set_defaults(func=cmd_suite)
     cp = sub.add_parser("compare", help="controllers side by side on a suite: tables, report")
@@ -687,11 +687,10 @@ def parser() -> argparse.ArgumentParser:
         default="standard",
         help="suite name (default: standard), group (paper) or folder of files",
     )
-    cp.add_argument(
-        "--controllers",
-        default="fuzzy-pid,pid,sumo-acc,mpc,idm",
-        help="comma-separated (default: fuzzy-pid,pid,sumo-acc,mpc,idm)",
-    )
+    from .control.registry import names
+
+    every = ",".join(names())
+    cp.add_argument("--controllers", default=every, help=f"comma-separated (default: {every})")
     cp.add_argument("--json", help="write JSON Lines, one object per scenario and controller")
     cp.add_argument("--report", help="write an HTML report (self-contained)")
     cp.add_argument(
@@ -700,6 +699,7 @@ def parser() -> argparse.ArgumentParser:
         choices=("paper", "iso15622"),
         help="saturation profile (default: iso15622; a scenario's own comes first)",
     )
+    cp.add_argument("--settings", help="controller settings file merged over the shipped ones")
     cp.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
     cp.set_defaults(func=cmd_compare)
     sw = sub.add_parser("sweep", help="run a sweep file: samples on the batch axis, Parquet")

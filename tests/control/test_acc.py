@@ -25,7 +25,7 @@ def test_gaining_a_target_does_not_make_the_command_jump():
 
 
 def test_fixed_gain_baseline_has_constant_gains():
-    acc = ACC([25.0], 0.02, fuzzy=False)
+    acc = ACC([25.0], 0.02, scheduled=False)
     assert acc.cc.fixed and acc.fc.fixed
     kp1 = acc.fc.gains(np.array([10.0]), np.array([2.0]))[0]
     kp2 = acc.fc.gains(np.array([-10.0]), np.array([-2.0]))[0]

@@ -9,6 +9,7 @@ import pytest
 from fuzzyacc.control import _kernels as K
 from fuzzyacc.control import fuzzy_pid
 from fuzzyacc.control.acc import ACC
+from fuzzyacc.control.registry import register, unregister
 from fuzzyacc.scenario.library import resolve
 from fuzzyacc.sim import closed_loop
 
@@ -69,12 +70,14 @@ def _run(scenarios, monkeypatch):
     out of (the ACC the run builds, kept)."""
     made = []
 
-    class Kept(ACC):
-        def __init__(self, *args, **kwargs):
-            super().__init__(*args, **kwargs)
-            made.append(self)
+    def kept(c):  # the fuzzy PID, kept to look into after the run
+        made.append(ACC(c.set_speed, c.dt, c.profile, c.policy, True, c.settings, c.time_gap))
+        return made[-1]
 
-    monkeypatch.setattr(closed_loop, "ACC", Kept)
-    _, rec = closed_loop.run_arrays(scenarios)
+    register("test-kept-acc", kept, compiled=True)
+    try:
+        _, rec = closed_loop.run_arrays(scenarios, controller="test-kept-acc")
+    finally:
+        unregister("test-kept-acc")
     (acc,) = made
     return rec, int((acc.A[:, K.A_SLOT] < 0).sum())

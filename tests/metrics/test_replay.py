@@ -12,9 +12,9 @@ from fuzzyacc.metrics.run import run_metrics
 from fuzzyacc.scenario.recorded import resolve_platoon, resolve_traces
 
 
-@pytest.mark.parametrize("fuzzy", [True, False])
-def test_every_bundled_pair_replays_without_collision(fuzzy):
-    results = replay(resolve_traces("openacc"), fuzzy=fuzzy)
+@pytest.mark.parametrize("controller", ["fuzzy-pid", "pid"])
+def test_every_bundled_pair_replays_without_collision(controller):
+    results = replay(resolve_traces("openacc"), controller=controller)
     assert len(results) == 6
     for r in results:
         assert not r.ours["collision"], r.trace.name

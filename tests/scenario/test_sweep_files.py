@@ -75,7 +75,7 @@ parameters:
         (("{min: 1.0, max: 3.0}", "{min: 3.0, max: 1.0}"), "min above max"),
         (("{min: 1300, max: 1700}", "{min: -5, max: 1700}"), "body.mass"),
         (("samples: 50", "samples: 0"), "samples: Input should be greater than or equal to 1"),
-        (("seed: 3", "seed: 3\ncontroller: lqr"), "controller: one of"),
+        (("seed: 3", "seed: 3\ncontroller: lqr"), "controller: unknown controller 'lqr'"),
         (("seed: 3", "seed: 3\nsurprise: 1"), "surprise: Extra inputs are not permitted"),
         (("[0.06, 0.09]", "[]"), "base_gains[0]"),
         ((BASE[BASE.index("parameters:") :], "parameters: {}\n"), "parameters: Dictionary should"),

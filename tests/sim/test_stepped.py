@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fuzzyacc.control.registry import CONTROLLERS, make_controller
+from fuzzyacc.control.registry import controller_spec, make_controller, names
 from fuzzyacc.metrics.suite import run_suite
 from fuzzyacc.scenario.library import resolve
 from fuzzyacc.sim.closed_loop import run_arrays, simulate
@@ -22,7 +22,7 @@ def test_fuzzy_pid_stepped_is_the_kernel_on_the_standard_suite():
     """Every recorded channel of all 33 scenarios, bit for bit (NaN where NaN)."""
     scenarios = _cases("standard")
     whole, _ = run_suite(scenarios, "iso15622")
-    stepped, rows = run_suite(scenarios, "iso15622", controller="fuzzy-pid")
+    stepped, rows = run_suite(scenarios, "iso15622", "fuzzy-pid", timed=True)
     columns = [c for c in whole.columns if c not in ("scenario", "mode")]
     assert whole.shape[0] == stepped.shape[0] > 33 * 1000
     assert (whole["mode"] == stepped["mode"]).all()
@@ -32,7 +32,7 @@ def test_fuzzy_pid_stepped_is_the_kernel_on_the_standard_suite():
 
 def test_pid_and_a_platoon_stepped_are_the_kernel():
     scenarios = _cases("paper")
-    _, rec = run_arrays(scenarios, profile="paper", fuzzy=False)
+    _, rec = run_arrays(scenarios, profile="paper", controller="pid")
     _, rec2, extra, cost = run_stepped(scenarios, "pid")
     np.testing.assert_array_equal(rec, rec2)
     assert extra == {} and cost > 0
@@ -44,7 +44,7 @@ def test_pid_and_a_platoon_stepped_are_the_kernel():
     np.testing.assert_array_equal(rec, rec2)
 
 
-@pytest.mark.parametrize("name", [c for c in CONTROLLERS if c not in ("fuzzy-pid", "pid")])
+@pytest.mark.parametrize("name", [c for c in names() if not controller_spec(c).compiled])
 def test_each_peer_follows_a_lead_on_our_car_without_collision(name):
     """paper-fc-follow: the lead slows and speeds up again; every peer keeps a gap,
     stays within the paper profile's limits and records its desired gap."""

@@ -10,12 +10,13 @@ LEAD_STOPS, LEAD_GOES = 11.944, 26.944  # s, from the scenario file
 
 
 #: the fuzzy PID under both profiles, and the fixed-gain PID baseline
-@pytest.fixture(scope="module", params=[("paper", True), ("iso15622", True), ("paper", False)])
+@pytest.fixture(scope="module", params=[("paper", "fuzzy-pid"), ("iso15622", "fuzzy-pid"),
+                                              ("paper", "pid")])  # fmt: skip
 def run(request):
-    profile, fuzzy = request.param
+    profile, controller = request.param
     scenario = resolve("stop-and-go")[0][0]
     assert scenario.lead_speeds[2] == 0.0 and scenario.lead_times[2] == LEAD_STOPS
-    return simulate([scenario], profile=profile, fuzzy=fuzzy)
+    return simulate([scenario], profile=profile, controller=controller)
 
 
 def test_stops_two_to_five_metres_behind_without_collision(run):

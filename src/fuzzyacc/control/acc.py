@@ -14,8 +14,6 @@ closed-loop simulator runs the very same code for whole runs.
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 
 from ..fuzzy._plan import pack_pair
@@ -27,7 +25,7 @@ from .settings import shipped_settings
 
 
 class ACC:
-    """Fuzzy-PID ACC for a batch of cars (``fuzzy=False``: the fixed-gain PID baseline).
+    """Fuzzy-PID ACC for a batch of cars (``scheduled=False``: the fixed-gain PID baseline).
 
     Parameters
     ----------
@@ -35,7 +33,7 @@ class ACC:
     dt : control step, s
     profile : saturation profile name (``paper``, ``iso15622``)
     policy : safe-distance policy name, one for all or one per row
-    fuzzy : schedule the gains with the fuzzy engines (False: the base gains)
+    scheduled : schedule the gains with the fuzzy engines (False: the base gains)
     settings : :class:`.settings.ACCSettings` (``load_settings(file)``); the shipped ones
         by default
     time_gap : array (B,), s, optional: the drivers' time-gap settings, overriding the
@@ -48,7 +46,7 @@ class ACC:
         dt: float,
         profile: str = "paper",
         policy="constant-time-gap",
-        fuzzy: bool = True,
+        scheduled: bool = True,
         settings=None,
         time_gap=None,
     ):
@@ -58,32 +56,30 @@ class ACC:
         self.settings = settings = settings or shipped_settings()
         self.profile = load_profiles(settings)[profile]
         names = [policy] * b if isinstance(policy, str) else list(policy)
-        self.policy = SafeDistance.of(names, settings)
-        self._policy_time_gap = self.policy.time_gap
-        if time_gap is not None:  # per row, NaN: the policy's own
-            tg = np.broadcast_to(np.asarray(time_gap, dtype=float), (b,))
-            self.policy = replace(
-                self.policy, time_gap=np.where(np.isnan(tg), self.policy.time_gap, tg)
-            )
+        self._policy_time_gap = SafeDistance.of(names, settings).time_gap
+        self.policy = SafeDistance.of(names, settings, time_gap)  # NaN: the policy's own
         lo, hi = self.profile.a_min, self.profile.a_max
         self.cc, self.fc = (
-            FuzzyPID(getattr(settings, which), settings.engine(which), dt, lo, hi, fixed=not fuzzy)
-            for which in ("cruise", "following")
+            FuzzyPID(getattr(settings, w), settings.engine(w), dt, lo, hi, fixed=not scheduled)
+            for w in ("cruise", "following")
         )
         self.R = self.policy.rows()
         self.R[:, K.R_VSET] = set_speed
-        self.G = _settings_vector(settings, dt, self.profile, fuzzy)
+        self.G = _settings_vector(settings, dt, self.profile, scheduled)
         self.Kc = np.stack([self.cc.row, self.fc.row])
         self.A = np.zeros((b, K.A_N))
         self.A[:, K.A_TRK_R] = K.NO_TRACK
         n = settings.gain_table
-        tables = (self.cc.table(n), self.fc.table(n)) if n and fuzzy else (_NO_TABLE, _NO_TABLE)
+        tables = (self.cc.table(n), self.fc.table(n)) if n and scheduled else (_NO_TABLE, _NO_TABLE)
         cc, fc = self.cc.engine.plan, self.fc.engine.plan
         fb, ib, bb, cc_meta, fc_meta = pack_pair(cc, fc)
         self.plans = (fb, ib, bb, cc_meta, cc.cmax, fc_meta, fc.cmax, *tables)
         # one call from Python per step for the whole batch, in which every argument
         # counts (about 0.1 µs an array to unbox): the fixed ones gathered once
-        self._fixed = (self.A, self.R, self.G, self.Kc, *self.plans)
+        self.arrays = (self.A, self.R, self.G, self.Kc, *self.plans)
+        """What the compiled step reads and writes (state, rows, settings, gains, the
+        engines' plans), in the order of :func:`._kernels.step_batch`'s arguments: the
+        compiled closed loop steps the ACC through them."""
 
     @property
     def set_speed(self) -> np.ndarray:
@@ -120,7 +116,7 @@ class ACC:
         the host's speed (m/s) and acceleration (m/s²)."""
         b = self.A.shape[0]
         out = np.empty(b)
-        K.step_batch(*self._fixed, _row(radar_range, b), _row(range_rate, b), _row(speed, b),
+        K.step_batch(*self.arrays, _row(radar_range, b), _row(range_rate, b), _row(speed, b),
                      _row(acceleration, b), out)  # fmt: skip
         return out
 
@@ -139,7 +135,7 @@ def _row(x, b: int) -> np.ndarray:
 _F64 = np.dtype(np.float64)
 
 
-def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
+def _settings_vector(s, dt: float, profile, scheduled: bool) -> np.ndarray:
     g = np.zeros(K.G_N)
     g[K.G_DT] = dt
     g[K.G_FADE] = np.exp(-dt / s.transfer_time_constant)
@@ -154,7 +150,7 @@ def _settings_vector(s, dt: float, profile, fuzzy: bool) -> np.ndarray:
     g[K.G_FLOOR] = 1.0 if s.kinematic_floor else 0.0
     g[K.G_FLOOR_JERK] = s.floor_jerk
     g[K.G_FLOOR_VREF] = s.floor_closing_speed
-    g[K.G_FUZZY] = 1.0 if fuzzy else 0.0
+    g[K.G_FUZZY] = 1.0 if scheduled else 0.0
     g[K.G_TABLE] = 1.0 if s.gain_table else 0.0
     g[K.G_TRACK_HOLD] = s.target_hold
     g[K.G_FLOOR_BRAKING] = s.floor_lead_braking

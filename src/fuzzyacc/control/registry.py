@@ -1,25 +1,92 @@
-"""The controllers by name, each behind the ACC's interface: ``step(radar_range,
-range_rate, speed, acceleration) -> desired acceleration`` for a batch, and after each
-step ``d_safe``, ``following`` and ``holding`` for the record.
+"""The controllers by name: one registry, every command and sweep reads it.
 
-``fuzzy-pid`` and ``pid`` are the paper's ACC and its fixed-gain baseline
-(:class:`.acc.ACC`); ``sumo-acc`` and ``idm`` the peer laws of :mod:`.peers`, ``mpc`` the
-openpilot-style MPC (:mod:`.mpc`). Every command goes to the same lower controller and
-plant; the peers' commands are clipped to the saturation profile's acceleration limits
-(the ACC applies its profile itself, jerk limit included; the MPC keeps them as
-constraints).
+A controller is registered once, by name, with how to build it for a batch from a
+:class:`.base.Context` (set speeds, control step, saturation profile, safe-distance
+policy, time-gap settings, the ACC's settings) and whether the compiled closed loop
+can run it. Built in:
+
+- ``fuzzy-pid``: the paper's ACC (:class:`.acc.ACC`), compiled;
+- ``pid``: the same ACC with its gain scheduling off (the base gains), compiled;
+- ``sumo-acc``, ``idm``: the peer laws of :mod:`.peers`;
+- ``mpc``: the openpilot-style MPC (:mod:`.mpc`).
+
+Every command goes to the same lower controller and plant. The peers' commands are
+clipped to the saturation profile's acceleration limits (the ACC applies its profile
+itself, jerk limit included; the MPC keeps them as constraints). Every controller
+takes the drivers' time-gap setting; the scenario's safe-distance policy is the ACC's
+own module, which the peers replace with their published spacing laws (docs/peers.md).
+
+Adding a controller is one class meeting :class:`.base.Controller` and one call::
+
+    register("my-law", lambda ctx: MyLaw(ctx.set_speed, ctx.dt, ctx.limits))
 """
 
 from __future__ import annotations
 
+import difflib
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 
 from .acc import ACC
+from .base import Context, Controller
 from .peers import IDM, SumoACC
-from .saturation import load_profiles
-from .settings import shipped_settings
 
-CONTROLLERS = ("fuzzy-pid", "pid", "sumo-acc", "mpc", "idm")
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """A registered controller: its ``name``, ``build(context) -> controller`` and
+    whether it is ``compiled`` (an :class:`.acc.ACC`, whose arrays the compiled closed
+    loop steps; any other runs in the loop stepped from Python)."""
+
+    name: str
+    build: Callable[[Context], Controller]
+    compiled: bool = False
+    summary: str = ""
+
+
+_REGISTRY: dict[str, ControllerSpec] = {}
+
+
+def register(name: str, build: Callable[[Context], Controller], *, compiled: bool = False,
+             summary: str = "") -> ControllerSpec:  # fmt: skip
+    """Register (or replace) controller ``name``; returns its spec."""
+    spec = ControllerSpec(name, build, compiled, summary)
+    _REGISTRY[name] = spec
+    return spec
+
+
+def unregister(name: str) -> None:
+    """Remove controller ``name`` (a controller registered for a while, as in a test)."""
+    _REGISTRY.pop(name, None)
+
+
+def names() -> tuple[str, ...]:
+    """The registered controllers' names, in the order registered."""
+    return tuple(_REGISTRY)
+
+
+def unknown(name: str, where: str = "controller") -> str:
+    """The message for a name that is not registered, with the nearest one."""
+    near = difflib.get_close_matches(name, names(), n=1)
+    hint = f" (did you mean {near[0]}?)" if near else ""
+    return f"{where}: unknown controller {name!r}{hint}; one of {', '.join(names())}"
+
+
+def controller_spec(name: str) -> ControllerSpec:
+    """The spec of controller ``name``; ValueError naming the known ones otherwise."""
+    if name not in _REGISTRY:
+        raise ValueError(unknown(name))
+    return _REGISTRY[name]
+
+
+def make_controller(name: str, set_speed, dt: float, profile: str = "paper",
+                    policy="constant-time-gap", time_gap=None,
+                    settings=None) -> Controller:  # fmt: skip
+    """Controller ``name`` for a batch of cars (the fields of :class:`.base.Context`)."""
+    set_speed = np.atleast_1d(np.asarray(set_speed, dtype=float))
+    return controller_spec(name).build(Context(set_speed, dt, profile, policy, time_gap, settings))
 
 
 class Clipped:
@@ -45,29 +112,28 @@ class Clipped:
         return self.law.holding
 
 
-def make_controller(
-    name: str,
-    set_speed,
-    dt: float,
-    profile: str = "paper",
-    policy="constant-time-gap",
-    time_gap=None,
-    settings=None,
-):
-    """Controller ``name`` (one of :data:`CONTROLLERS`) for a batch of cars.
+def _acc(scheduled: bool) -> Callable[[Context], ACC]:
+    def build(c: Context) -> ACC:
+        return ACC(c.set_speed, c.dt, c.profile, c.policy, scheduled, c.settings, c.time_gap)
 
-    ``set_speed`` (B,) m/s; ``dt`` the control step (s); ``profile`` the saturation
-    profile whose limits bind every controller; ``policy`` the ACC's safe-distance
-    policy; ``time_gap`` (B,) s the drivers' settings (NaN: each controller's own);
-    ``settings`` the ACC's (:func:`.settings.load_settings`)."""
-    if name in ("fuzzy-pid", "pid"):
-        return ACC(set_speed, dt, profile, policy, name == "fuzzy-pid", settings, time_gap)
-    limits = load_profiles(settings or shipped_settings())[profile]
-    if name == "mpc":
-        from .mpc import MPC
+    return build
 
-        return MPC(set_speed, dt, limits.a_min, limits.a_max, time_gap=time_gap)
-    laws = {"sumo-acc": SumoACC, "idm": IDM}
-    if name not in laws:
-        raise ValueError(f"unknown controller {name!r}: one of {', '.join(CONTROLLERS)}")
-    return Clipped(laws[name](set_speed, time_gap=time_gap), limits.a_min, limits.a_max)
+
+def _law(cls) -> Callable[[Context], Clipped]:
+    def build(c: Context) -> Clipped:
+        return Clipped(cls(c.set_speed, time_gap=c.time_gap), c.limits.a_min, c.limits.a_max)
+
+    return build
+
+
+def _mpc(c: Context):
+    from .mpc import MPC  # scipy and osqp: only when asked for
+
+    return MPC(c.set_speed, c.dt, c.limits.a_min, c.limits.a_max, time_gap=c.time_gap)
+
+
+register("fuzzy-pid", _acc(True), compiled=True, summary="the paper's fuzzy-PID ACC")
+register("pid", _acc(False), compiled=True, summary="the ACC with fixed (base) gains")
+register("sumo-acc", _law(SumoACC), summary="SUMO's ACC car-following model")
+register("mpc", _mpc, summary="an openpilot-style longitudinal MPC")
+register("idm", _law(IDM), summary="the Intelligent Driver Model")

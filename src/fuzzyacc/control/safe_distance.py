@@ -15,7 +15,7 @@ SI units: v, Vr in m/s, a in m/s², distances in m.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -54,11 +54,17 @@ class SafeDistance:
     max_time_gap: np.ndarray
 
     @classmethod
-    def of(cls, policies, settings=None) -> SafeDistance:
-        """From a policy name per row (or one name for a batch of one)."""
+    def of(cls, policies, settings=None, time_gap=None) -> SafeDistance:
+        """From a policy name per row (or one name for a batch of one), with the
+        drivers' time-gap settings ``time_gap`` (B,) s in place of the policies' where
+        given (not NaN)."""
         names = [policies] if isinstance(policies, str) else list(policies)
         known = {p: policy_params(p, settings) for p in dict.fromkeys(names)}  # once a name
-        return cls(*(np.array([known[p][f] for p in names], dtype=float) for f in _FIELDS))
+        own = cls(*(np.array([known[p][f] for p in names], dtype=float) for f in _FIELDS))
+        if time_gap is None:
+            return own
+        tg = np.broadcast_to(np.asarray(time_gap, dtype=float), own.time_gap.shape)
+        return replace(own, time_gap=np.where(np.isnan(tg), own.time_gap, tg))
 
     def rows(self) -> np.ndarray:
         """The per-row parameter array of :mod:`._kernels` (``R_D0 .. R_HMAX`` filled)."""

@@ -164,7 +164,8 @@ class ControllerSlave(_Described):
 
     def _engage(self) -> None:
         self._acc = ACC([self.set_speed], self.control_step, self.profile, self.policy,
-                        self.controller == "fuzzy-pid", self._settings)  # fmt: skip
+                        scheduled=self.controller == "fuzzy-pid",
+                        settings=self._settings)  # fmt: skip
         self._a_min = self._acc.profile.a_min
 
     def do_step(self, current_time, step_size):

@@ -16,7 +16,7 @@ from ..sim.closed_loop import simulate
 from .run import smoothed_acceleration
 from .tracking import spacing_tracking, speed_tracking
 
-CONTROLLERS = {"fuzzy-pid": True, "pid": False}
+PAIR = ("fuzzy-pid", "pid")  # the claim: the fuzzy PID, its gains fixed
 
 
 def _scores(frame, scenario) -> dict:
@@ -58,8 +58,8 @@ def fuzzy_vs_pid(scenarios, profile: str = "paper", settings=None):
 
     scenarios = list(scenarios)
     rows = []
-    for controller, fuzzy in CONTROLLERS.items():
-        runs = simulate(scenarios, profile=profile, fuzzy=fuzzy, settings=settings)
+    for controller in PAIR:
+        runs = simulate(scenarios, profile=profile, controller=controller, settings=settings)
         for s in scenarios:
             rows.append(
                 {
@@ -71,6 +71,6 @@ def fuzzy_vs_pid(scenarios, profile: str = "paper", settings=None):
     table = pd.DataFrame(rows)
     verdict = {}
     for name, group in table.groupby("scenario", sort=False):
-        f, p = (group[group.controller == c].iloc[0] for c in CONTROLLERS)
+        f, p = (group[group.controller == c].iloc[0] for c in PAIR)
         verdict[name] = wins(f, p)
     return table, verdict

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..control.registry import CONTROLLERS
+from ..control.registry import controller_spec, names
 from .suite import run_suite
 
 # metric: (family, better) with better "min", "max", "false" (False wins), "true"
@@ -43,7 +43,7 @@ METRICS = {
 FAMILIES = ("safety", "comfort", "tracking")
 
 
-def compare_controllers(scenarios, controllers=CONTROLLERS, profile: str = "iso15622",
+def compare_controllers(scenarios, controllers=None, profile: str = "iso15622",
                         settings=None, progress=None):  # fmt: skip
     """``(runs, table)``: every run's DataFrame with a ``controller`` column, and one
     row per scenario and controller with the suite's figures and ``step_cost_us``.
@@ -51,9 +51,9 @@ def compare_controllers(scenarios, controllers=CONTROLLERS, profile: str = "iso1
     import pandas as pd
 
     scenarios = list(scenarios)
+    controllers = names() if controllers is None else controllers
     for c in controllers:
-        if c not in CONTROLLERS:
-            raise ValueError(f"unknown controller {c!r}: one of {', '.join(CONTROLLERS)}")
+        controller_spec(c)  # ValueError for an unknown one
     frames, rows = [], []
     for k, c in enumerate(controllers):
 
@@ -61,8 +61,7 @@ def compare_controllers(scenarios, controllers=CONTROLLERS, profile: str = "iso1
             if progress is not None:
                 progress(k * total + n, len(controllers) * total)
 
-        runs, scored = run_suite(scenarios, profile, settings=settings, progress=done,
-                                 controller=c)  # fmt: skip
+        runs, scored = run_suite(scenarios, profile, c, settings, done, timed=True)
         frames.append(runs.assign(controller=c))
         rows.extend(scored)
     return pd.concat(frames, ignore_index=True), pd.DataFrame(rows)

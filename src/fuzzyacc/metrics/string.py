@@ -147,7 +147,7 @@ def frequency_response(
     starts = [[(SWEEP_SPEED, -1.0)] * cars for _ in heads]
     rows = []
     for controller in controllers:
-        frame = simulate_platoons(heads, starts, fuzzy=controller == "fuzzy-pid", **options)
+        frame = simulate_platoons(heads, starts, controller=controller, **options)
         for f, head in zip(frequencies, heads, strict=True):
             runs = frame[frame["platoon"] == head.name]
             amp = SWEEP_AMPLITUDE

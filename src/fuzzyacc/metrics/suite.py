@@ -70,12 +70,13 @@ def _batches(durations):
     return out
 
 
-def run_suite(scenarios, profile: str = "iso15622", fuzzy: bool = True, settings=None,
-              progress=None, controller: str | None = None):  # fmt: skip
-    """``(runs, rows)``: the DataFrame of every run and one dict of figures per
-    scenario. ``progress(done, total)`` is called after each batch. ``controller``
-    (a name of :data:`fuzzyacc.control.registry.CONTROLLERS`) runs that one, timed: each
-    row then has ``controller`` and ``step_cost_us`` (its batch's mean per car and
+def run_suite(scenarios, profile: str = "iso15622", controller: str = "fuzzy-pid",
+              settings=None, progress=None, timed: bool = False):  # fmt: skip
+    """``(runs, rows)``: the DataFrame of every run of ``controller`` (a name of
+    :func:`fuzzyacc.control.registry.names`) and one dict of figures per scenario.
+    ``progress(done, total)`` is called after each batch. Where its step is timed (a
+    controller without a compiled step, or ``timed``: :func:`fuzzyacc.sim.simulate`)
+    each row has ``controller`` and ``step_cost_us`` (its batch's mean per car and
     control step, µs)."""
     import pandas as pd
 
@@ -87,12 +88,12 @@ def run_suite(scenarios, profile: str = "iso15622", fuzzy: bool = True, settings
     for rows_of_batch in _batches([scenarios[i].duration for i in order]):
         picked = [order[k] for k in rows_of_batch]
         batch = [scenarios[i] for i in picked]
-        runs = simulate(batch, profile=profile, fuzzy=fuzzy, settings=settings,
-                        controller=controller)  # fmt: skip
+        runs = simulate(batch, profile=profile, controller=controller, settings=settings,
+                        timed=timed)  # fmt: skip
         for i, s in zip(picked, batch, strict=True):
             frames[i] = runs[runs["scenario"] == s.name]
             rows[i] = score(frames[i], s, profiles, profile)
-            if controller is not None:
+            if "step_cost_us" in runs.attrs:
                 rows[i] = {"scenario": s.name, "controller": controller,
                            **rows[i], "step_cost_us": runs.attrs["step_cost_us"]}  # fmt: skip
         if progress is not None:

@@ -71,9 +71,8 @@ def run_batch(sweep, indices) -> list[dict]:
         if car is not None:  # the varied vehicle, not the file's
             for s in scenarios:
                 s.vehicle = None
-        named = spec.controller if spec.controller not in ("fuzzy-pid", "pid") else None
-        runs = simulate(scenarios, profile=spec.profile, fuzzy=spec.controller == "fuzzy-pid",
-                        car=car, settings=acc, controller=named)  # fmt: skip
+        runs = simulate(scenarios, profile=spec.profile, controller=spec.controller, car=car,
+                        settings=acc)  # fmt: skip
         for i, s, (_, frame) in zip(members, scenarios, runs.groupby("scenario", sort=False),
                                     strict=True):  # fmt: skip
             scored = score(frame, s, profiles, spec.profile)

@@ -27,7 +27,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from ..control.registry import CONTROLLERS
+from ..control.registry import names, unknown
 from ..control.settings import settings_from_mapping, shipped_mapping
 from ..errors import FormatError
 from ..files import read_text
@@ -154,9 +154,8 @@ def load_sweep(path) -> Sweep:
     path = Path(path)
     data = load_yaml(read_text(path), path)
     spec = validate(SweepFile, data, path, "sweep fields")
-    if spec.controller not in CONTROLLERS:
-        raise FormatError(path, None, f"controller: one of {', '.join(CONTROLLERS)}, "
-                          f"got {spec.controller!r}")  # fmt: skip
+    if spec.controller not in names():
+        raise FormatError(path, None, unknown(spec.controller))
     for p, v in spec.parameters.items():
         kind = p.split(".", 1)[0]
         if kind not in KINDS or "." not in p:

@@ -21,7 +21,8 @@ from functools import cache
 import numba
 import numpy as np
 
-from ..control.acc import ACC
+from ..control.registry import controller_spec, make_controller
+from ..control.safe_distance import SafeDistance
 from ..scenario._kernels import (
     RD_DROPOUT,
     RD_LATENCY,
@@ -115,12 +116,14 @@ def chunk_bounds(ahead: np.ndarray, nchunks: int) -> np.ndarray:
 
 
 class Batch:
-    """Everything a run of a batch needs, built once: the car and its states, the ACC
-    (whose safe distance places a ``safe`` start), the vehicles, radar and road arrays,
-    the record. :func:`run_arrays` runs it in one compiled call; :mod:`.stepped` steps
-    it from Python around any controller."""
+    """Everything a run of a batch needs, built once: the car and its states, the
+    controller named ``controller`` (:mod:`fuzzyacc.control.registry`; None: none, the
+    caller steps its own), the vehicles, radar and road arrays, the record. The ACC's
+    safe distance under each scenario's policy places a ``safe`` start, whatever the
+    controller. :func:`run_arrays` runs a compiled controller's batch in one compiled
+    call; :mod:`.stepped` steps it from Python around any controller."""
 
-    def __init__(self, scenarios, control_dt, profile, fuzzy, car, every, settings, ahead):
+    def __init__(self, scenarios, control_dt, profile, controller, car, every, settings, ahead):
         self.car = car = car or _default_car()
         self.scenarios = scenarios = list(scenarios)
         b = len(scenarios)
@@ -133,16 +136,13 @@ class Batch:
         self.control_dt, self.every = control_dt, every
         self.n = n = round(max(s.duration for s in scenarios) / control_dt)
         self.state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
-        self.acc = ACC(
-            self.set_speeds,
-            control_dt,
-            profile,
-            [s.policy for s in scenarios],
-            fuzzy,
-            settings,
-            self.time_gaps,
-        )
-        self.lead = lead_of(scenarios, self.acc.policy(self.state.speed))
+        policies = [s.policy for s in scenarios]
+        self.controller = None
+        if controller is not None:
+            self.controller = make_controller(controller, self.set_speeds, control_dt, profile,
+                                              policies, self.time_gaps, settings)  # fmt: skip
+        start = SafeDistance.of(policies, settings, self.time_gaps)
+        self.lead = lead_of(scenarios, start(self.state.speed))
         self.rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
         self.ahead = _ahead(b, ahead)
         self.rd, self.nbuf = _radar(scenarios, control_dt)
@@ -167,31 +167,34 @@ def run_arrays(
     scenarios,
     control_dt: float = 0.02,
     profile: str = "paper",
-    fuzzy: bool = True,
+    controller: str = "fuzzy-pid",
     car: Vehicle | None = None,
     every: int = 1,
     settings=None,
     ahead=None,
 ):
-    """Run the batch; returns ``(t, rec)`` with ``rec`` of shape (B, N, len(CHANNELS)),
-    recorded every ``every`` control steps.
+    """Run the batch in the compiled loop with ``controller`` (a compiled one of
+    :mod:`fuzzyacc.control.registry`); returns ``(t, rec)`` with ``rec`` of shape (B,
+    N, len(CHANNELS)), recorded every ``every`` control steps.
 
     ``ahead``: per row, -1 where the vehicle ahead is the scenario's lead (the default),
     or ``i - 1`` where row ``i`` follows row ``i - 1``'s car (a platoon: then the
     scenario's ``lead_gap0`` is the gap to that car at the start, and its lead profile
     is not used)."""
-    bt = Batch(scenarios, control_dt, profile, fuzzy, car, every, settings, ahead)
+    if not controller_spec(controller).compiled:
+        raise ValueError(f"{controller} has no compiled step: simulate() steps it from Python")
+    bt = Batch(scenarios, control_dt, profile, controller, car, every, settings, ahead)
     b = bt.rec.shape[0]
     # a small batch in one chunk (one thread), a large one in chunks over all threads
     nchunks = min(b, 8 * numba.get_num_threads()) if b >= PARALLEL_FROM else 1
     bounds = chunk_bounds(bt.ahead, nchunks)
-    s, acc, lead, car = bt.state, bt.acc, bt.lead, bt.car
+    s, acc, lead, car = bt.state, bt.controller, bt.lead, bt.car
     # the threads take the chunks one at a time rather than half each: on a shared
     # machine one core may run slower, and the other then takes more (measured: 3 % faster
     # on average over six interleaved pairs of runs; the chunks are independent, so the
     # results are the same to the bit)
     with numba.parallel_chunksize(1):
-        closed_loop(s.S, s.I, s.Q, s.O, s.C, acc.A, acc.R, acc.G, acc.Kc, *acc.plans,
+        closed_loop(s.S, s.I, s.Q, s.O, s.C, *acc.arrays,
                     lead.times, lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out,
                     bt.first, bt.ahead, bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt,
                     car._pv(bt.dt), car.lv, car.maps, car.coast, every, bounds,
@@ -203,29 +206,30 @@ def simulate(
     scenarios,
     control_dt: float = 0.02,
     profile: str = "paper",
-    fuzzy: bool = True,
+    controller: str = "fuzzy-pid",
     car: Vehicle | None = None,
     settings=None,
     ahead=None,
-    controller: str | None = None,
+    timed: bool = False,
 ):
     """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
-    its own safe-distance policy; returns a DataFrame (columns in the module doc).
+    its own safe-distance policy, under ``controller`` (a name of
+    :func:`fuzzyacc.control.registry.names`); returns a DataFrame (columns in the module
+    doc).
 
     A scenario's own ``vehicle``, ``profile`` (saturation) and ``control_dt`` take the
     place of the arguments, which are the defaults; scenarios that differ in them run
-    in separate batches. ``fuzzy=False`` runs the fixed-gain PID baseline; ``settings``
-    are the controller's (:func:`fuzzyacc.control.settings.load_settings`); ``ahead``
-    makes platoons (:func:`run_arrays`; one batch).
+    in separate batches. ``settings`` are the ACC's
+    (:func:`fuzzyacc.control.settings.load_settings`); ``ahead`` makes platoons
+    (:func:`run_arrays`; one batch).
 
+    A compiled controller (the ACC, ``fuzzy-pid`` and ``pid``) runs in the compiled
+    loop, any other in the loop stepped from Python (:mod:`.stepped`), which gives the
+    same records to the bit for the ACC. There, or with ``timed``, the controller's
+    step is timed: ``frame.attrs["step_cost_us"]`` is its mean wall time per car and
+    control step (µs), and a controller's own channels (the MPC's) are columns too.
     A scenario whose host is a plant FMU (``plant_fmu``) runs against it
-    (:mod:`.fmu_plant`), with ``controller`` or the ACC ``fuzzy`` chooses.
-
-    ``controller`` (a name of :data:`fuzzyacc.control.registry.CONTROLLERS`) runs that
-    controller in the loop stepped from Python (:mod:`.stepped`; ``fuzzy`` is then
-    unused), timed: ``frame.attrs["step_cost_us"]`` is the mean wall time of its step
-    per car and control step (µs), and a controller's own channels (the MPC's) are
-    columns too."""
+    (:mod:`.fmu_plant`)."""
     import pandas as pd
 
     scenarios = list(scenarios)
@@ -238,6 +242,7 @@ def simulate(
     if ahead is not None and any(s.plant_fmu for s in scenarios):
         raise ValueError("a platoon runs on our car, not on a plant FMU")
     frames: list = [None] * len(scenarios)
+    stepped = timed or not controller_spec(controller).compiled
     spent = steps = 0.0
     for (vehicle, prof, dt, plant_fmu), rows in groups.items():
         batch = [scenarios[i] for i in rows]
@@ -246,13 +251,13 @@ def simulate(
         if plant_fmu is not None:  # one at a time: an FMU runs once at a time
             from .fmu_plant import run_fmu_plant
 
-            name = controller or ("fuzzy-pid" if fuzzy else "pid")
             for i, s in zip(rows, batch, strict=True):
-                t, rec = run_fmu_plant(s, name, dt, prof, the_car, settings)
+                t, rec = run_fmu_plant(s, controller, dt, prof, the_car, settings)
                 frames[i] = run_frame(s, t, rec[0])
             continue
-        if controller is None:
-            t, rec = run_arrays(batch, dt, prof, fuzzy, the_car, settings=settings, ahead=ahead)
+        if not stepped:
+            t, rec = run_arrays(batch, dt, prof, controller, the_car, settings=settings,
+                                ahead=ahead)  # fmt: skip
         else:
             from .stepped import run_stepped
 
@@ -262,7 +267,7 @@ def simulate(
         for j, (i, s) in enumerate(zip(rows, batch, strict=True)):
             frames[i] = run_frame(s, t, rec[j], {k: v[j] for k, v in extra.items()})
     frame = pd.concat(frames, ignore_index=True)
-    if controller is not None and steps:
+    if stepped and steps:
         frame.attrs["step_cost_us"] = 1e6 * spent / steps
     return frame
 

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..control.registry import make_controller
 from ..vehicle.fmu import PlantFMU
 from .closed_loop import Batch
 from .sensing import Sensing, record_command
@@ -25,10 +24,8 @@ def run_fmu_plant(scenario, controller: str = "fuzzy-pid", control_dt: float = 0
     """Run ``scenario`` against its ``plant_fmu``; returns ``(t, rec)`` as
     :func:`.closed_loop.run_arrays` for a batch of one (an FMU runs once at a time in a
     process: :class:`fuzzyacc.vehicle.fmu.PlantFMU`)."""
-    bt = Batch([scenario], control_dt, profile, True, car, every, settings, None)
-    spec = scenario.plant_fmu
-    ctrl = make_controller(controller, bt.set_speeds, control_dt, profile, [scenario.policy],
-                           bt.time_gaps, settings)  # fmt: skip
+    bt = Batch([scenario], control_dt, profile, controller, car, every, settings, None)
+    spec, ctrl = scenario.plant_fmu, bt.controller
     mu = np.array([scenario.adhesion])
     sensing = Sensing(bt)
     with PlantFMU(spec, scenario.speed0) as plant:

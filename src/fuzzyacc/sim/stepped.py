@@ -16,7 +16,6 @@ import time
 
 import numpy as np
 
-from ..control.registry import make_controller
 from ._loop import U_DSAFE, U_FOLLOW, U_HOLD, U_N, act_step
 from .closed_loop import Batch
 from .sensing import Sensing
@@ -33,17 +32,16 @@ def run_stepped(
     ahead=None,
 ):
     """Run the batch with ``controller`` (a name of
-    :data:`fuzzyacc.control.registry.CONTROLLERS`, or an object made for this batch by
-    :func:`~fuzzyacc.control.registry.make_controller`); returns ``(t, rec, extra,
-    cost)``: ``t`` and ``rec`` as :func:`.closed_loop.run_arrays`'s, ``extra`` the
-    controller's own ``channels`` (name: (B, N) array), ``cost`` the mean wall time of
-    the controller's step per car (s): the time of its calls over their number and the
-    batch's cars."""
-    bt = Batch(scenarios, control_dt, profile, True, car, every, settings, ahead)
-    if isinstance(controller, str):
-        controller = make_controller(controller, bt.set_speeds, control_dt, profile,
-                                     [s.policy for s in bt.scenarios], bt.time_gaps,
-                                     settings)  # fmt: skip
+    :func:`fuzzyacc.control.registry.names`, or a :class:`fuzzyacc.control.base.Controller`
+    made for this batch, as :func:`~fuzzyacc.control.registry.make_controller` makes
+    them); returns ``(t, rec, extra, cost)``: ``t`` and ``rec`` as
+    :func:`.closed_loop.run_arrays`'s, ``extra`` the controller's own ``channels``
+    (name: (B, N) array), ``cost`` the mean wall time of the controller's step per car
+    (s): the time of its calls over their number and the batch's cars."""
+    named = isinstance(controller, str)
+    bt = Batch(scenarios, control_dt, profile, controller if named else None, car, every,
+               settings, ahead)  # fmt: skip
+    controller = bt.controller if named else controller
     b = bt.rec.shape[0]
     sensing = Sensing(bt)
     W = sensing.W
