@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .atomic import atomic_path, write_text
 from .control.settings import POLICIES as SAFE_DISTANCE_POLICIES
 from .errors import FuzzyaccError
 from .fuzzy.io import builtin_engine, load_engine, save_engine
@@ -44,9 +45,8 @@ def _resolution(text: str | None):
 
 
 def _save(fig, path: Path, dpi: int = 110) -> None:
-    tmp = path.with_suffix(".tmp" + path.suffix)
-    fig.savefig(tmp, dpi=dpi)
-    tmp.replace(path)  # never leave a half-written figure
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=dpi)
 
 
 def _write_surface(engine, out_dir: Path, points: int) -> Path:
@@ -141,13 +141,6 @@ def cmd_vehicle(args) -> None:
     print(f"wrote figures to {out}/")
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
-
-
 def _fmt(value) -> str:
     if value is None or (isinstance(value, float) and not np.isfinite(value)):
         return "-"
@@ -236,7 +229,7 @@ def cmd_run(args) -> None:
         )
         print(_text_table(table))
     if args.json:
-        _write_atomic(Path(args.json), _json_lines(rows))
+        write_text(Path(args.json), _json_lines(rows))
         print(f"\nwrote {args.json}")
     if args.out:
         out = Path(args.out)
@@ -250,12 +243,12 @@ def cmd_run(args) -> None:
             ran = scenario.profile or args.profile
             fig = run_figure(frame, scenario, f"{title}: {args.controller}, {ran}", profiles[ran])
             _save(fig, out / f"{stem}.png")
-        _write_atomic(out / "metrics.csv", metrics.to_csv(index=False))
+        write_text(out / "metrics.csv", metrics.to_csv(index=False))
         if len(table):
-            _write_atomic(out / "reference.csv", table.to_csv(index=False))
-            _write_atomic(out / "reference.md", _markdown(table))
+            write_text(out / "reference.csv", table.to_csv(index=False))
+            write_text(out / "reference.md", _markdown(table))
         if args.trace:
-            _write_atomic(out / "trace.csv", runs.to_csv(index=False))
+            write_text(out / "trace.csv", runs.to_csv(index=False))
         print(f"wrote figures and tables to {out}/")
 
 
@@ -314,13 +307,13 @@ def cmd_replay(args) -> None:
             }
         )
     if args.json:
-        _write_atomic(Path(args.json), _json_lines(rows))
+        write_text(Path(args.json), _json_lines(rows))
         print(f"wrote {args.json}")
     if args.report:
         from .report.replay import replay_report
 
         heading = f"controller {args.controller}, saturation profile {args.profile}"
-        _write_atomic(Path(args.report), replay_report(results, heading))
+        write_text(Path(args.report), replay_report(results, heading))
         print(f"wrote {args.report}")
 
 
@@ -378,7 +371,7 @@ def cmd_suite(args) -> None:
     safe, iso = int(table.safety_pass.sum()), int(table.iso_pass.sum())
     print(f"\n{safe} of {len(rows)} pass the safety check, {iso} of {len(rows)} the ISO checks")
     if args.json:
-        _write_atomic(Path(args.json), _json_lines(rows))
+        write_text(Path(args.json), _json_lines(rows))
         print(f"wrote {args.json}")
     if args.report:
         from .report.suite import suite_report
@@ -386,7 +379,7 @@ def cmd_suite(args) -> None:
         heading = (f"suite {args.suite}: {len(rows)} scenarios, controller {args.controller}, "
                    f"default profile {args.profile}")  # fmt: skip
         page = suite_report(f"fuzzyacc suite {args.suite}", heading, cases, runs, rows, settings)
-        _write_atomic(Path(args.report), page)
+        write_text(Path(args.report), page)
         print(f"wrote {args.report}")
 
 
@@ -425,7 +418,7 @@ def cmd_compare(args) -> None:
     print(f"suite {args.suite}: {len(scenarios)} scenarios, default profile {args.profile}")
     print(_text_table(summary))
     if args.json:
-        _write_atomic(Path(args.json), _json_lines(table.to_dict("records")))
+        write_text(Path(args.json), _json_lines(table.to_dict("records")))
         print(f"wrote {args.json}")
     if args.report:
         from .report.compare import compare_report
@@ -435,7 +428,7 @@ def cmd_compare(args) -> None:
                    "lower controller and plant for all")  # fmt: skip
         page = compare_report(f"fuzzyacc compare on {args.suite}", heading, scenarios, runs,
                               table)  # fmt: skip
-        _write_atomic(Path(args.report), page)
+        write_text(Path(args.report), page)
         print(f"wrote {args.report}")
 
 
@@ -517,7 +510,7 @@ def cmd_platoon(args) -> None:
         compared = tuple(dict.fromkeys(("fuzzy-pid", "pid", options.pop("controller"))))
         response = frequency_response(FREQUENCIES_HZ, args.cars, compared, args.policy, **options)
     if args.json:
-        _write_atomic(Path(args.json), _json_lines([_platoon_json(args, trace, result, response)]))
+        write_text(Path(args.json), _json_lines([_platoon_json(args, trace, result, response)]))
         print(f"wrote {args.json}")
     if args.report:
         from .report.replay import platoon_report
@@ -526,7 +519,7 @@ def cmd_platoon(args) -> None:
             f"{args.cars} of our cars ({args.controller}, profile {args.profile}, policy "
             f"{args.policy}) behind the recorded head of {trace.name}"
         )
-        _write_atomic(Path(args.report), platoon_report(result, trace, heading, response))
+        write_text(Path(args.report), platoon_report(result, trace, heading, response))
         print(f"wrote {args.report}")
 
 

@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import shutil
 from pathlib import Path
 
+from .atomic import atomic_path, write_text
 from .errors import FuzzyaccError
 from .metrics.sweep import check_metrics, run_batch
 
@@ -37,9 +37,8 @@ def plan(n: int, batch: int) -> list[list[int]]:
 
 
 def _write_parquet(frame, path: Path) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    frame.to_parquet(tmp, index=False)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        frame.to_parquet(tmp, index=False)
 
 
 def _parts_dir(out: Path) -> Path:
@@ -62,9 +61,7 @@ def _prepare(sweep, out: Path, resume: bool) -> tuple[Path, list[list[int]], set
         if parts.exists():
             shutil.rmtree(parts)
         parts.mkdir(parents=True)
-        tmp = parts / ".manifest.json.tmp"
-        tmp.write_text(json.dumps(manifest))
-        os.replace(tmp, parts / "manifest.json")
+        write_text(parts / "manifest.json", json.dumps(manifest))
     return parts, batches, done
 
 
@@ -130,15 +127,15 @@ def save_worst(sweep, table, folder) -> list[Path]:
         header = [f"# {sweep.where}, sample {i}: {w.metric} = {row[w.metric]}"]
         header += [f"#   {p} = {v}" for p, v in sweep.values(i).items()]
         if vehicle is not None:
-            (folder / f"{stem}.vehicle.yaml").write_text(yaml.safe_dump(vehicle, sort_keys=False))
+            write_text(folder / f"{stem}.vehicle.yaml", yaml.safe_dump(vehicle, sort_keys=False))
             scenario.setdefault("host", {})["vehicle"] = f"{stem}.vehicle.yaml"
         if settings:
-            (folder / f"{stem}.settings.yaml").write_text(yaml.safe_dump(settings, sort_keys=False))
+            write_text(folder / f"{stem}.settings.yaml", yaml.safe_dump(settings, sort_keys=False))
             header.append(f"# run with: fuzzyacc run {stem}.yaml --settings {stem}.settings.yaml")
         scenario.pop("name", None)
         scenario["name"] = stem
         text = "\n".join(header) + "\n" + yaml.safe_dump(scenario, sort_keys=False)
         path = folder / f"{stem}.yaml"
-        path.write_text(text)
+        write_text(path, text)
         written.append(path)
     return written

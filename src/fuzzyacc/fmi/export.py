@@ -15,6 +15,7 @@ from pathlib import Path
 
 import yaml
 
+from ..atomic import atomic_path
 from ..control.settings import PROFILES, load_settings
 from ..errors import FuzzyaccError
 from ..vehicle import DEFAULT_DT, load_vehicle
@@ -64,7 +65,8 @@ def _build(out, model: str, base: str, what: str, config: dict, files: dict) -> 
         extra = [tmp / "fmu.yaml", *(tmp / n for n in files)]
         built = tmp / "build" / out.name
         FmuBuilder.build_FMU(script, dest=built, project_files=extra)
-        shutil.move(built, out)  # whole or not at all
+        with atomic_path(out) as part:  # whole or not at all, across file systems too
+            shutil.copyfile(built, part)
     return out
 
 

@@ -16,8 +16,8 @@ sections, each followed by indented ``key: value`` lines. What maps onto fuzzyac
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
+from ..atomic import write_text
 from ..files import read_text
 from .engine import Engine
 from .errors import FormatError, FuzzyError
@@ -320,4 +320,4 @@ def dumps(engine: Engine) -> str:
 
 def write(engine: Engine, path) -> None:
     """Write an engine as an FLL file."""
-    Path(path).write_text(dumps(engine), encoding="utf-8")
+    write_text(path, dumps(engine))

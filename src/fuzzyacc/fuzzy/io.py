@@ -5,6 +5,7 @@ from __future__ import annotations
 from importlib import resources
 from pathlib import Path
 
+from ..atomic import write_text
 from . import fis, fll, yamlio
 from .engine import Engine
 from .errors import FormatError
@@ -35,7 +36,7 @@ def save_engine(engine: Engine, path) -> None:
         text = fll.dumps(engine)
     else:
         raise FormatError(path, None, "engines are saved as .yaml or .fll")
-    path.write_text(text, encoding="utf-8")
+    write_text(path, text)
 
 
 def builtin_engine(name: str) -> Engine:

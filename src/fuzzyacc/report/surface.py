@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..atomic import atomic_path
 from ..fuzzy.surface import Surface
 
 
@@ -31,4 +32,5 @@ def plot_surface(surface: Surface, title: str = "") -> Figure:
 
 def save_surface(surface: Surface, path, title: str = "") -> None:
     """Write the surface plot (PNG, SVG or PDF by the file's suffix)."""
-    plot_surface(surface, title).savefig(path, dpi=120)
+    with atomic_path(path) as tmp:
+        plot_surface(surface, title).savefig(tmp, dpi=120)

@@ -1,0 +1,49 @@
+"""Files written whole or not at all: every file fuzzyacc writes goes through here.
+
+A file is written to a temporary beside it and renamed onto its name when the writing
+is done, so a reader, a crash or a full disk never leaves half a file under the name:
+the temporary is removed if the writing fails. The temporary is created exclusively
+(it did not exist, so no file or symlink planted under its name is followed) with the
+permissions of an ordinary new file (the process's umask applies).
+"""
+
+from __future__ import annotations
+
+import os
+import secrets
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+
+def _fresh(path: Path) -> Path:
+    """A new empty file beside ``path``, its name ending as ``path``'s (a writer that
+    chooses the format by the suffix, as matplotlib does, sees the real one)."""
+    while True:
+        tmp = path.with_name(f".{path.stem}.{secrets.token_hex(4)}.tmp{path.suffix}")
+        try:
+            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+        except FileExistsError:
+            continue
+        return tmp
+
+
+@contextmanager
+def atomic_path(path) -> Iterator[Path]:
+    """A temporary path to write ``path``'s content to; renamed onto ``path`` when the
+    block ends, removed if it raises. The folder is made where missing."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = _fresh(path)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_text(path, text: str) -> None:
+    """Write ``text`` (UTF-8) to ``path``, whole or not at all."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")

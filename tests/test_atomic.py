@@ -1,0 +1,41 @@
+"""Files written whole or not at all, without following what is planted beside them."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from fuzzyacc.atomic import atomic_path, write_text
+
+
+def test_written_whole_with_nothing_left_beside(tmp_path):
+    path = tmp_path / "sub" / "m.jsonl"
+    write_text(path, "{}\n")
+    assert path.read_text() == "{}\n"
+    assert [p.name for p in path.parent.iterdir()] == ["m.jsonl"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask  # as any new file
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    path = tmp_path / "fig.png"
+    path.write_text("old")
+    with pytest.raises(OSError, match="disk full"):
+        with atomic_path(path) as tmp:
+            assert tmp.suffix == ".png" and tmp.parent == tmp_path
+            tmp.write_text("half")
+            raise OSError("disk full")
+    assert path.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["fig.png"]
+
+
+def test_a_symlink_under_the_name_is_replaced_not_written_through(tmp_path):
+    precious = tmp_path / "precious.txt"
+    precious.write_text("keep")
+    link = tmp_path / "out.txt"
+    link.symlink_to(precious)
+    write_text(link, "new")
+    assert precious.read_text() == "keep"
+    assert not link.is_symlink() and link.read_text() == "new"
