@@ -16,6 +16,7 @@ from .control.settings import POLICIES as SAFE_DISTANCE_POLICIES
 from .errors import FuzzyaccError
 from .fuzzy.io import builtin_engine, load_engine, save_engine
 from .fuzzy.surface import control_surface
+from .report.html import cell
 from .units import kmh_to_ms, ms_to_kmh
 
 
@@ -141,26 +142,16 @@ def cmd_vehicle(args) -> None:
     print(f"wrote figures to {out}/")
 
 
-def _fmt(value) -> str:
-    if value is None or (isinstance(value, float) and not np.isfinite(value)):
-        return "-"
-    if isinstance(value, bool | np.bool_):
-        return "yes" if value else "no"
-    if isinstance(value, float):
-        return f"{value:.4g}" if abs(value) < 1000 else f"{value:.0f}"
-    return str(value)
-
-
 def _text_table(frame) -> str:
-    """A DataFrame as the terminal shows it: every cell through :func:`_fmt` (None and
-    NaN as '-')."""
-    return frame.astype(object).map(_fmt).to_string(index=False)
+    """A DataFrame as the terminal shows it: every cell through
+    :func:`~.report.html.cell` (None and NaN as '-')."""
+    return frame.astype(object).map(cell).to_string(index=False)
 
 
 def _markdown(frame) -> str:
     head = "| " + " | ".join(frame.columns) + " |"
     rule = "|" + "|".join("---" for _ in frame.columns) + "|"
-    rows = ["| " + " | ".join(_fmt(v) for v in row) + " |" for row in frame.itertuples(index=False)]
+    rows = ["| " + " | ".join(cell(v) for v in row) + " |" for row in frame.itertuples(index=False)]
     return "\n".join([head, rule, *rows]) + "\n"
 
 
@@ -285,11 +276,11 @@ def cmd_replay(args) -> None:
     for r in results:
         ours, rec = r.ours, r.recorded
         print(
-            f"{r.trace.name}: ours min gap {_fmt(ours['min_gap_m'])} m, min time gap "
-            f"{_fmt(ours['min_time_gap_s'])} s, collision {_fmt(ours['collision'])}"
+            f"{r.trace.name}: ours min gap {cell(ours['min_gap_m'])} m, min time gap "
+            f"{cell(ours['min_time_gap_s'])} s, collision {cell(ours['collision'])}"
             + (
-                f"; recorded min gap {_fmt(rec['min_gap_m'])} m, min time gap "
-                f"{_fmt(rec['min_time_gap_s'])} s"
+                f"; recorded min gap {cell(rec['min_gap_m'])} m, min time gap "
+                f"{cell(rec['min_time_gap_s'])} s"
                 if rec
                 else "; no recorded follower"
             )

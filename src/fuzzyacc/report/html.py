@@ -26,13 +26,14 @@ def esc(text) -> str:
 
 
 def cell(value) -> str:
-    """A table cell's text: 4 significant figures, '-' for None or NaN, yes/no."""
-    if value is None or (isinstance(value, float) and not np.isfinite(value)):
+    """A table cell's text (HTML and the terminal's tables): 4 significant figures, whole
+    numbers from 1000 on, '-' for None or NaN, yes/no."""
+    if value is None or (isinstance(value, float | np.floating) and not np.isfinite(value)):
         return "-"
     if isinstance(value, bool | np.bool_):
         return "yes" if value else "no"
     if isinstance(value, float | np.floating):
-        return f"{value:.4g}"
+        return f"{value:.4g}" if abs(value) < 1000 else f"{value:.0f}"
     return str(value)
 
 
