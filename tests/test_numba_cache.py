@@ -1,5 +1,5 @@
-"""The kernels' cache folder follows the source of the kernels and of what they import,
-and nothing else."""
+"""The kernels' cache folder follows the source of the modules that compile kernels and
+of what they import, and nothing else."""
 
 from __future__ import annotations
 
@@ -11,8 +11,14 @@ from fuzzyacc._numba import _source_hash, kernel_sources
 def _tree(root: Path) -> None:
     (root / "sub").mkdir(parents=True)
     (root / "__init__.py").write_text("")
-    (root / "sub" / "__init__.py").write_text("")
-    (root / "sub" / "_k.py").write_text("import numba\nfrom ..consts import (\n    G,\n)\n")
+    (root / "sub" / "__init__.py").write_text("from ..front import N\n")
+    (root / "sub" / "_k.py").write_text(
+        "import numba\nfrom ..consts import (\n    G,\n)\ng = numba.njit(lambda: G)\n"
+    )
+    # uses numba but compiles nothing: hands kernels arrays at run time
+    (root / "front.py").write_text(
+        "import numba\nfrom .sub import _k\nN = numba.config.NUMBA_NUM_THREADS\n"
+    )
     (root / "consts.py").write_text("G = 9.81\nfrom .deep import X\n")
     (root / "deep.py").write_text("X = 1\n")
     (root / "cli.py").write_text("from .sub import _k\n")
@@ -21,10 +27,12 @@ def _tree(root: Path) -> None:
 def test_a_kernel_its_imports_and_theirs_count_the_rest_does_not(tmp_path):
     _tree(tmp_path)
     names = {p.relative_to(tmp_path.resolve()).as_posix() for p in kernel_sources(tmp_path)}
-    assert names == {"sub/_k.py", "consts.py", "deep.py"}
+    assert names == {"sub/_k.py", "consts.py", "deep.py"}  # not sub/__init__.py, front.py
     before = _source_hash(tmp_path)
     (tmp_path / "cli.py").write_text("from .sub import _k  # changed\n")
     assert _source_hash(tmp_path) == before  # the command line is not a kernel's
+    (tmp_path / "front.py").write_text("import numba\nN = 2\n")
+    assert _source_hash(tmp_path) == before  # nor a module that only calls numba
     (tmp_path / "deep.py").write_text("X = 2\n")
     assert _source_hash(tmp_path) != before  # imported, at one remove, by a kernel
 
@@ -34,4 +42,27 @@ def test_the_package_kernels_are_covered():
     names = {p.relative_to(root).as_posix() for p in kernel_sources(root)}
     assert {"fuzzy/_kernels.py", "control/_kernels.py", "sim/_loop.py", "vehicle/_plant.py",
             "vehicle/_lower.py", "scenario/_kernels.py", "units.py"} <= names  # fmt: skip
-    assert not {"cli.py", "runner.py", "report/html.py", "metrics/suite.py"} & names
+    assert not {"cli.py", "runner.py", "report/html.py", "metrics/suite.py", "control/acc.py",
+                "sim/closed_loop.py", "fuzzy/engine.py", "scenario/lead.py"} & names  # fmt: skip
+
+
+def test_a_process_says_once_that_it_compiles():
+    import io
+
+    import numba
+    from numba.core import event
+
+    from fuzzyacc._numba import CompileNotice
+
+    said = io.StringIO()
+    notice = CompileNotice(said)
+    event.register("numba:compile", notice)
+    try:
+        assert said.getvalue() == ""
+        numba.njit(lambda x: x + 1)(1)  # not cached: compiled here
+        numba.njit(lambda x: x + 2)(1)
+    finally:
+        event.unregister("numba:compile", notice)
+    text = said.getvalue()
+    assert text.count("\n") == 1 and "compiling the simulation kernels once" in text
+    assert numba.config.CACHE_DIR in text

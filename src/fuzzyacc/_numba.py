@@ -1,12 +1,14 @@
 """Where numba caches fuzzyacc's compiled kernels.
 
 numba keys a cached function on its own file only, not on the files of the functions it
-calls, so a kernel calling into another module could load stale machine code after that
-module changed. The cache therefore lives in a folder named after a hash of the source
-of every module with a kernel (one that imports numba) and of every package module
-those import, directly or not: a change to any of them starts a fresh cache, while a
-change to the rest (the command line, the metrics, the reports) keeps the compiled
-kernels.
+calls or of the globals it reads (frozen into the machine code), so a kernel calling into
+another module could load stale machine code after that module changed. The cache
+therefore lives in a folder named after a hash of the source of every module that
+compiles a kernel (``njit`` and its kin) and of every package module those import,
+directly or not: a change to any of them starts a fresh cache, while a change to the
+rest (the controllers' Python side, the scenarios, the command line, the metrics, the
+reports, which hand kernels arrays at run time and are no part of their machine code)
+keeps the compiled kernels.
 """
 
 from __future__ import annotations
@@ -18,14 +20,21 @@ import tempfile
 from pathlib import Path
 
 import numba
+from numba.core import event
 
 _RELATIVE = re.compile(r"^\s*from (\.+)([\w.]*) import (.+)$", re.M)
-_NUMBA = re.compile(r"^\s*(import numba|from numba)\b", re.M)
+#: a module that compiles kernels: numba's decorators, called as ``nb.njit``/``numba.jit``
+#: or imported by name
+_KERNEL = re.compile(
+    r"\b(?:nb|numba)\.(?:njit|jit|vectorize|guvectorize|cfunc|stencil)\b"
+    r"|^\s*from numba import .*\b(?:njit|jit|vectorize|cfunc)\b",
+    re.M,
+)
 
 
 def _imports(path: Path, root: Path) -> set[Path]:
     """The package's modules that ``path`` imports relatively (``from .x import y``,
-    ``from .. import z``: a name may be a module too)."""
+    ``from .. import z``: a name may be a module too, and then only that module counts)."""
     out = set()
     text = path.read_text(encoding="utf-8")
     for dots, module, names in _RELATIVE.findall(text):
@@ -34,15 +43,19 @@ def _imports(path: Path, root: Path) -> set[Path]:
             base = base.parent
         target = base.joinpath(*module.split(".")) if module else base
         names = names.strip("() \\").replace("\n", " ")
-        candidates = [target.with_suffix(".py"), target / "__init__.py"]
-        candidates += [target / f"{n.strip().split(' ')[0]}.py" for n in names.split(",")]
+        modules = [target / f"{n.strip().split(' ')[0]}.py" for n in names.split(",")]
+        # a name that is a module binds that module; any other comes from the module
+        # itself (or the package's __init__)
+        candidates = [m for m in modules if m.is_file()]
+        if len(candidates) < len(modules):
+            candidates += [target.with_suffix(".py"), target / "__init__.py"]
         out |= {c.resolve() for c in candidates if c.is_file() and root in c.resolve().parents}
     return out
 
 
 def kernel_sources(root: Path) -> list[Path]:
-    """The modules with kernels (importing numba) and all package modules they import."""
-    todo = [p.resolve() for p in root.rglob("*.py") if _NUMBA.search(p.read_text("utf-8"))]
+    """The modules that compile kernels and all package modules they import."""
+    todo = [p.resolve() for p in root.rglob("*.py") if _KERNEL.search(p.read_text("utf-8"))]
     seen: set[Path] = set()
     while todo:
         path = todo.pop()
@@ -75,6 +88,45 @@ def configure() -> None:
         target = Path(tempfile.gettempdir()) / "fuzzyacc-numba" / _source_hash()
         target.mkdir(parents=True, exist_ok=True)
     numba.config.CACHE_DIR = str(target)
+
+
+class CompileNotice(event.Listener):
+    """A listener of numba's compile events that says once, on ``stream`` (standard
+    error when None, as it is at the time), that kernels are being compiled and where
+    their machine code is cached. A notice never fails a compile."""
+
+    def __init__(self, stream=None):
+        self.stream = stream
+        self.said = False
+
+    def on_start(self, _event) -> None:
+        if self.said:
+            return
+        self.said = True
+        import sys
+
+        try:
+            print(f"fuzzyacc: compiling the simulation kernels once (a few minutes on a "
+                  f"fresh install or after an update; `fuzzyacc warmup` does it ahead), "
+                  f"cached in {numba.config.CACHE_DIR}", file=self.stream or sys.stderr,
+                  flush=True)  # fmt: skip
+        except (OSError, ValueError):  # a closed or broken stream
+            pass
+
+    def on_end(self, _event) -> None:
+        pass
+
+
+_NOTICE: CompileNotice | None = None
+
+
+def announce_compiling() -> None:
+    """Say once per process, on standard error, when numba first compiles a kernel (none
+    was in the cache)."""
+    global _NOTICE
+    if _NOTICE is None:
+        _NOTICE = CompileNotice()
+        event.register("numba:compile", _NOTICE)
 
 
 configure()

@@ -5,8 +5,20 @@ from __future__ import annotations
 import sys
 
 import numba as nb
+from numba.core.compiler import Compiler
 
 TINY = sys.float_info.min  # the smallest normal double, about 2.2e-308
+
+
+def prange_only() -> dict:
+    """numba's ``parallel`` options for a kernel whose only parallelism is its explicit
+    ``prange``: no numpy expression, reduction or comprehension turned into a parallel
+    loop, and no fusion of such loops. The kernels have none that would run in
+    parallel (inside a prange they run serially anyway), and the passes looking for
+    them took most of the closed loop's compile time (the fusion pass alone 94 of its
+    287 s). A fresh dict each call: numba consumes it."""
+    off = ("numpy", "reduction", "comprehension", "setitem", "inplace_binop", "stencil", "fusion")
+    return {"prange": True} | dict.fromkeys(off, False)
 
 
 @nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -17,3 +29,14 @@ def flushed(x):
     per step doubled once its brakes had been off for 40 s. Values that never become
     subnormal are unchanged, so results are too."""
     return 0.0 if abs(x) < TINY else x
+
+
+class NoAlias(Compiler):
+    """numba's compiler, with every array argument declared not to alias another (the
+    promise a ``prange`` body's kernel gets): stores into one array then do not force
+    values read from another to be read again. Only for kernels whose arrays are each
+    an array of its own (never two views of one)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.state.flags.noalias = True

@@ -22,6 +22,8 @@ import types
 import numba as nb
 import numpy as np
 
+from .._numeric import prange_only
+
 # codes shared with engine.py
 CENTROID, BISECTOR, MOM, SOM, LOM, WAVG, WSUM = range(7)
 IMPL_MIN, IMPL_PROD = 0, 1
@@ -729,6 +731,6 @@ def _renamed(func, name):
 # with numba's runtime even when called from a kernel built without (the closed loop's):
 # it allocates its work arrays; a flag left unset would be inherited from the caller
 fast_eval_serial = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=True)(_fast_eval)
-fast_eval_parallel = nb.njit(cache=True, nogil=True, parallel=True, error_model="numpy")(
+fast_eval_parallel = nb.njit(cache=True, nogil=True, parallel=prange_only(), error_model="numpy")(
     _renamed(_fast_eval, "_fast_eval_parallel")
 )

@@ -23,6 +23,7 @@ import math
 import numba as nb
 import numpy as np
 
+from .._numeric import NoAlias, prange_only
 from ..control import _kernels as C
 from ..scenario._kernels import (
     NO_TARGET,
@@ -185,55 +186,74 @@ def loop_scratch(bounds, first, nbuf):
     return (*C.scratch(rows), np.zeros(rows), *per_chunk, knot, offset, appeared, buf_r, buf_v)
 
 
-def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
-                 cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead,
-                 Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
-                 bounds, work, rec):  # fmt: skip
-    for ch in nb.prange(bounds.shape[0] - 1):
-        lo = bounds[ch]
-        hi = bounds[ch + 1]
-        vlo = first[lo]
-        vhi = first[hi]
-        xcc = work[0][lo:hi]  # in the order of loop_scratch
-        xfc = work[1][lo:hi]
-        dkcc = work[2][lo:hi]
-        dkfc = work[3][lo:hi]
-        a_des = work[4][lo:hi]
-        W = work[5][ch]
-        U = work[6][ch]
-        knot = work[7][vlo:vhi]
-        offset = work[8][vlo:vhi]
-        appeared = work[9][vlo:vhi]
-        buf_r = work[10][lo:hi]
-        buf_v = work[11][lo:hi]
-        for i in range(n_steps):
-            _sense(i, i * control_dt, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in,
-                   veh_out, first, ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
-            C.step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table,
-                        fc_table, lo, hi, W[W_RNG], W[W_RATE], W[W_V], W[W_A], xcc, xfc, dkcc,
-                        dkfc, a_des)  # fmt: skip
-            for b in range(lo, hi):
-                U[U_DSAFE, b - lo] = A[b, C.A_DSAFE]
-                U[U_FOLLOW, b - lo] = A[b, C.A_FOLLOW]
-                U[U_HOLD, b - lo] = A[b, C.A_HOLD]
-            _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv,
-                 maps, coast, every, rec)  # fmt: skip
+def _chunk(ch, S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
+           cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd,
+           road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every, bounds,
+           work, rec):  # fmt: skip
+    """The whole run of chunk ``ch``: rows ``bounds[ch]:bounds[ch + 1]``."""
+    lo = bounds[ch]
+    hi = bounds[ch + 1]
+    vlo = first[lo]
+    vhi = first[hi]
+    xcc = work[0][lo:hi]  # in the order of loop_scratch
+    xfc = work[1][lo:hi]
+    dkcc = work[2][lo:hi]
+    dkfc = work[3][lo:hi]
+    a_des = work[4][lo:hi]
+    W = work[5][ch]
+    U = work[6][ch]
+    knot = work[7][vlo:vhi]
+    offset = work[8][vlo:vhi]
+    appeared = work[9][vlo:vhi]
+    buf_r = work[10][lo:hi]
+    buf_v = work[11][lo:hi]
+    for i in range(n_steps):
+        _sense(i, i * control_dt, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out,
+               first, ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
+        C.step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table,
+                    fc_table, lo, hi, W[W_RNG], W[W_RATE], W[W_V], W[W_A], xcc, xfc, dkcc, dkfc,
+                    a_des)  # fmt: skip
+        for b in range(lo, hi):
+            U[U_DSAFE, b - lo] = A[b, C.A_DSAFE]
+            U[U_FOLLOW, b - lo] = A[b, C.A_FOLLOW]
+            U[U_HOLD, b - lo] = A[b, C.A_HOLD]
+        _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv, maps,
+             coast, every, rec)  # fmt: skip
 
 
-# one build, parallel even for a batch run on one thread: numba compiles the body of a
-# prange as a kernel whose arrays are declared not to alias, and without that promise
-# every store into the state forces the plant's parameters to be read again (measured:
-# a plant step about 300 ns in a serial build, 60 ns in this one). The promise holds:
-# every array written (state, record, work arrays) is an array of its own.
+# A chunk's run is compiled as a kernel of its own whose arrays are declared not to
+# alias (:class:`.._numeric.NoAlias`): without that promise every store into the state
+# forces the plant's parameters to be read again (measured: a plant step about 300 ns
+# without, 60 ns with). The promise holds: every array written (state, record, work
+# arrays) is an array of its own. It is the promise numba gives a prange's body; given
+# here, the loop over the chunks is the only parallel code, and numba's parallel passes
+# (which took most of the compile time over the whole body) see only that loop.
 # And without numba's runtime (``_nrt=False``): with it, every array handed to an inlined
 # helper (the plant's tables, at each lookup) is reference counted, an atomic add on a
 # count both threads share, and a call that makes the registers holding the step's
 # values spill; the loop's body held some 200 such calls (measured: 7.6 % of the run in
 # the counting alone, 21-24 % faster without). Hence the work arrays come from the
 # caller (:func:`loop_scratch`); the fuzzy engine keeps its runtime (it asks for it)
-closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True, _nrt=False)(
-    _closed_loop
-)
+chunk = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False,
+                pipeline_class=NoAlias)(_chunk)  # fmt: skip
+
+
+def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
+                 cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead,
+                 Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
+                 bounds, work, rec):  # fmt: skip
+    for ch in nb.prange(bounds.shape[0] - 1):
+        # the index as the caller's type: numba makes a prange's index unsigned in the
+        # threads' kernel, and a second type would compile the chunk twice
+        chunk(np.int64(ch), S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta,
+              fc_cmax, cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
+              ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast,
+              every, bounds, work, rec)  # fmt: skip
+
+
+# the chunks on the threads (one fork for the whole run, not one per step)
+closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=prange_only(),
+                      _nrt=False)(_closed_loop)  # fmt: skip
 
 
 @_fn

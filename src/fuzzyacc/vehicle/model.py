@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
+from .._numeric import NoAlias, prange_only
 from ..units import RPM, kmh_to_ms, ms_to_kmh
 from . import _lower as L
 from . import _plant as K
@@ -520,43 +521,35 @@ def _command_batch(
         )
 
 
-@nb.njit(cache=True, nogil=True, error_model="numpy", parallel=True, _nrt=False)
-def _run_kernel(
-    S,
-    I,
-    Q,
-    O,
-    C,
-    throttle,
-    brake,
-    a_des,
-    grade,
-    adhesion,
-    closed,
-    dt,
-    every,
-    pv,
-    lv,
-    maps,
-    coast,
-    width,
-    rec,
-):
-    # the cars in chunks of ``width``, each run step by step with its cars inside:
-    # consecutive plant steps are then of different cars, free of each other, which the
-    # processor overlaps (measured: the 5 s settling of 10,000 cars 0.46 -> 0.35 s)
+@nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False, pipeline_class=NoAlias)
+def _run_chunk(ch, S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, dt, every,
+               pv, lv, maps, coast, width, rec):  # fmt: skip
+    """Cars ``ch * width`` to ``(ch + 1) * width`` over the whole run, each step over all
+    of them: consecutive plant steps are then of different cars, free of each other,
+    which the processor overlaps (measured: the 5 s settling of 10,000 cars 0.46 ->
+    0.35 s). Its arrays are declared not to alias (:class:`.._numeric.NoAlias`; each
+    is an array of its own), as :mod:`fuzzyacc.sim._loop`'s chunks."""
     n = throttle.shape[1]
     cars = S.shape[0]
-    for ch in nb.prange(-(-cars // width)):
-        for k in range(n):
-            for b in range(ch * width, min((ch + 1) * width, cars)):
-                th = throttle[b, k]
-                pc = brake[b, k]
-                if closed:
-                    th, pc = L.lower_step(b, a_des[b, k], C, S, I, dt, lv, pv, maps, coast)
-                K.plant_step(b, S, I, Q, O, th, pc, grade[b, k], adhesion[b, k], dt, pv, maps)
-                if (k + 1) % every == 0:
-                    _record(rec[b, (k + 1) // every - 1], S, I, O, b, th, pc, a_des[b, k])
+    for k in range(n):
+        for b in range(ch * width, min((ch + 1) * width, cars)):
+            th = throttle[b, k]
+            pc = brake[b, k]
+            if closed:
+                th, pc = L.lower_step(b, a_des[b, k], C, S, I, dt, lv, pv, maps, coast)
+            K.plant_step(b, S, I, Q, O, th, pc, grade[b, k], adhesion[b, k], dt, pv, maps)
+            if (k + 1) % every == 0:
+                _record(rec[b, (k + 1) // every - 1], S, I, O, b, th, pc, a_des[b, k])
+
+
+@nb.njit(cache=True, nogil=True, error_model="numpy", parallel=prange_only(), _nrt=False)
+def _run_kernel(S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, dt, every, pv,
+                lv, maps, coast, width, rec):  # fmt: skip
+    """The cars in chunks of ``width`` (:func:`_run_chunk`), the chunks on the threads."""
+    for ch in nb.prange(-(-S.shape[0] // width)):
+        # the index signed, as in the caller's typing (one build of the chunk, not two)
+        _run_chunk(np.int64(ch), S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, dt,
+                   every, pv, lv, maps, coast, width, rec)  # fmt: skip
 
 
 @_njit
