@@ -17,7 +17,7 @@ import shutil
 from pathlib import Path
 
 from .atomic import atomic_path, write_text
-from .errors import FuzzyaccError
+from .errors import FuzzyaccError, require
 from .metrics.sweep import check_metrics, run_batch
 
 
@@ -72,6 +72,7 @@ def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
     samples (as :func:`fuzzyacc.metrics.suite.run_suite` calls it)."""
     import pandas as pd
 
+    require("pyarrow", "scale", "a sweep (its results are Parquet)")
     check_metrics(sweep)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -4,11 +4,12 @@ that name the file, the field and what is wrong (shared by every layer's files).
 from __future__ import annotations
 
 import re
+import typing
 
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from .errors import FormatError
+from .errors import FormatError, did_you_mean
 
 
 def load_yaml(text: str, where):
@@ -35,6 +36,50 @@ def field_path(loc) -> str:
     return out or "file"
 
 
+def _models(annotation) -> list[type[BaseModel]]:
+    """The pydantic models an annotation can hold (through Optional, unions, lists,
+    tuples and dicts' values)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    args = typing.get_args(annotation)
+    if typing.get_origin(annotation) is typing.Annotated:
+        args = args[:1]
+    elif typing.get_origin(annotation) is dict:
+        args = args[1:]
+    return [m for a in args for m in _models(a)]
+
+
+def fields_at(model: type[BaseModel], loc) -> list[str]:
+    """The keys valid at the mapping that error location ``loc`` (its last part the key)
+    sits in: the fields of the model there, by their aliases where they have one."""
+    models = [model]
+    for part in loc[:-1]:
+        if not isinstance(part, str) or _BRANCH.match(part):
+            continue  # an index or a union's tag: the same models hold
+        inner = [f.annotation for m in models if part in m.model_fields
+                 for f in [m.model_fields[part]]]  # fmt: skip
+        found = [m for a in inner for m in _models(a)]
+        models = found or models
+    return [f.alias or name for m in models for name, f in m.model_fields.items()]
+
+
+def _message(model: type[BaseModel], errors: list[dict]) -> str:
+    """The one line for a model's validation errors: an unknown key first (with the
+    nearest valid key; a misspelt key is also reported missing), else the first error."""
+    unknown = [e for e in errors if e["type"] == "extra_forbidden"]
+    first = unknown[0] if unknown else errors[0]
+    path = field_path(first["loc"])
+    if unknown:
+        valid = fields_at(model, first["loc"])
+        hint = did_you_mean(first["loc"][-1], valid) or f" (valid keys: {', '.join(valid)})"
+        return f"{path}: unknown key{hint}"
+    msg = first["msg"].removeprefix("Value error, ")
+    got = first.get("input")
+    shown = first["type"] != "missing"
+    extra = f", got {got!r}" if shown and not isinstance(got, dict | list) else ""
+    return f"{path}: {msg}{extra}"
+
+
 def validate(model: type[BaseModel], data, where, what: str = "parameters"):
     """``model`` validated from ``data``; the first problem as a :class:`FormatError`."""
     if not isinstance(data, dict):
@@ -42,9 +87,4 @@ def validate(model: type[BaseModel], data, where, what: str = "parameters"):
     try:
         return model.model_validate(data)
     except ValidationError as err:
-        first = err.errors()[0]
-        msg = first["msg"].removeprefix("Value error, ")
-        got = first.get("input")
-        shown = first["type"] not in ("missing", "extra_forbidden")
-        extra = f", got {got!r}" if shown and not isinstance(got, dict | list) else ""
-        raise FormatError(where, None, f"{field_path(first['loc'])}: {msg}{extra}") from None
+        raise FormatError(where, None, _message(model, err.errors())) from None

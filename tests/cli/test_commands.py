@@ -10,7 +10,7 @@ from fuzzyacc.cli import main
 
 def run(*args, cwd=None):
     return subprocess.run(
-        [sys.executable, "-m", "fuzzyacc.cli", *args],
+        [sys.executable, "-m", "fuzzyacc", *args],
         capture_output=True,
         text=True,
         cwd=cwd,
@@ -32,7 +32,7 @@ def test_eval_prints_outputs(capsys):
 
 
 def test_convert_fis_to_fll_and_back(tmp_path, capsys):
-    src = __import__("pathlib").Path(__file__).parent / "fuzzy" / "data" / "tipper.fis"
+    src = __import__("pathlib").Path(__file__).parent.parent / "fuzzy" / "data" / "tipper.fis"
     assert main(["fuzzy", "convert", str(src), str(tmp_path / "t.fll")]) == 0
     assert (
         main(
@@ -150,7 +150,8 @@ def test_run_a_scenario_file(tmp_path):
             "profile: {t_s: [0], speed_kmh: [60]}}\n",
             "bad.yaml: lead.gap_m: Input should be greater than 0",
         ),
-        ("duration_s: 20\nhots: {}\n", "bad.yaml: host: Field required"),
+        ("duration_s: 20\nhots: {}\n", "bad.yaml: hots: unknown key (did you mean host?)"),
+        ("duration_s: 20\n", "bad.yaml: host: Field required"),
     ],
 )
 def test_run_bad_scenario_one_line_status_2_nothing_written(tmp_path, text, message):
@@ -171,5 +172,24 @@ def test_run_with_a_settings_file_and_its_errors(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("following: {base_gain: [0.03, 0.0, 0.3]}\n")
     proc = run("run", "paper-fc-cutin", "--settings", str(bad))
-    assert proc.returncode == 2 and "bad.yaml: following.base_gain: Extra inputs" in proc.stderr
+    message = "bad.yaml: following.base_gain: unknown key (did you mean base_gains?)"
+    assert proc.returncode == 2 and message in proc.stderr
     assert proc.stderr.count("\n") == 1
+
+
+def test_warmup_compiles_every_path(capsys):
+    from fuzzyacc.fuzzy._kernels import fast_eval_parallel, fast_eval_serial
+    from fuzzyacc.sim._loop import closed_loop
+    from fuzzyacc.vehicle.model import _run_kernel
+
+    assert main(["warmup"]) == 0
+    assert "kernels ready in" in capsys.readouterr().out
+    for kernel in (closed_loop, fast_eval_serial, fast_eval_parallel, _run_kernel):
+        assert kernel.signatures, kernel
+
+
+def test_version_and_python_m(capsys):
+    from fuzzyacc import __version__
+
+    proc = run("--version")
+    assert proc.returncode == 0 and proc.stdout.strip() == f"fuzzyacc {__version__}"

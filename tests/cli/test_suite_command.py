@@ -174,14 +174,14 @@ def test_every_broken_file_gets_one_line_and_status_2(tmp_path, capsys):
 
 
 def test_progress_bar_only_in_a_terminal(monkeypatch):
-    from fuzzyacc import cli
+    from fuzzyacc.cli import common as cli
 
-    assert cli._progress("x") == (None, None)  # pytest's stderr is not a terminal
+    assert cli.progress("x") == (None, None)  # pytest's stderr is not a terminal
     monkeypatch.setattr(cli.sys.stderr, "isatty", lambda: True, raising=False)
     monkeypatch.setenv("CI", "true")
-    assert cli._progress("x") == (None, None)
+    assert cli.progress("x") == (None, None)
     monkeypatch.delenv("CI")
-    bar, update = cli._progress("x")
+    bar, update = cli.progress("x")
     update(3, 10)
     bar.stop()
 

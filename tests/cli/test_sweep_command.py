@@ -64,7 +64,7 @@ def test_killed_mid_run_it_resumes_to_the_same_results(tmp_path):
     out = tmp_path / "killed.parquet"
     parts = tmp_path / "killed.parquet.parts"
     env = {**os.environ, "CI": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "fuzzyacc.cli", "sweep", str(path), "--out",
+    proc = subprocess.Popen([sys.executable, "-m", "fuzzyacc", "sweep", str(path), "--out",
                              str(out)], env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)  # fmt: skip
     deadline = time.monotonic() + 120
@@ -140,11 +140,11 @@ def test_bad_options_one_line_status_2(tmp_path, capsys, monkeypatch, argv, mess
 
 
 def test_the_progress_bar_shows_samples_rate_and_time_left(monkeypatch):
-    from fuzzyacc import cli
+    from fuzzyacc.cli import common as cli
 
     monkeypatch.setattr(cli.sys.stderr, "isatty", lambda: True, raising=False)
     monkeypatch.delenv("CI", raising=False)
-    bar, update = cli._progress("sweep", unit="samples")
+    bar, update = cli.progress("sweep", unit="samples")
     for done in (0, 20, 40):
         update(done, 100)
         time.sleep(0.05)

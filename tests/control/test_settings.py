@@ -53,8 +53,16 @@ def test_a_user_engine_file_relative_to_the_settings(tmp_path):
 @pytest.mark.parametrize(
     "text, message",
     [
-        ("folowing: {base_gains: [1, 2, 3]}\n", r"s.yaml: folowing: Extra inputs"),
-        ("cruise: {base_gain: [1, 2, 3]}\n", r"s.yaml: cruise.base_gain: Extra inputs"),
+        (
+            "folowing: {base_gains: [1, 2, 3]}\n",
+            r"s.yaml: folowing: unknown key \(did you mean "
+            r"following\?\)",
+        ),
+        (
+            "cruise: {base_gain: [1, 2, 3]}\n",
+            r"s.yaml: cruise.base_gain: unknown key \(did you "
+            r"mean base_gains\?\)",
+        ),
         ("saturation: {paper: {a_min: 1.0}}\n", r"s.yaml: saturation.paper.a_min: .*less than 0"),
         (
             "safe_distance: {psychic: {standstill_gap: 1, time_gap: 1}}\n",

@@ -22,7 +22,7 @@ PAPER = ("paper-fc-follow", "paper-fc-cutin", "paper-cc-accel", "paper-cc-decel"
 
 
 def _cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "fuzzyacc.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "fuzzyacc", *args], capture_output=True,
                           text=True, cwd=cwd, timeout=600)  # fmt: skip
 
 

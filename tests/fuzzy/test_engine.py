@@ -28,7 +28,9 @@ def test_batch_shapes(fc):
     np.testing.assert_array_equal(y[2, 3], fc(x[2, 3][None, :])[0])
     out = fc.evaluate({"E2": x[..., 0], "Vr": 0.5})
     assert out["Kp"].shape == (4, 5)
-    assert fc.evaluate({"E2": 0.2, "Vr": 0.1})["Kd"].shape == ()
+    one = fc.evaluate({"E2": 0.2, "Vr": 0.1})  # every input a scalar: floats
+    assert all(type(v) is float for v in one.values())
+    assert one["Kp"] == float(fc(np.array([[0.2, 0.1]]))[0, 0])
 
 
 def test_peak_cells_reproduce_the_table(fc):
@@ -56,6 +58,8 @@ def test_wrong_inputs_are_refused(fc):
         fc(np.zeros((3, 3)))
     with pytest.raises(FuzzyError, match="missing"):
         fc.evaluate({"E2": 1.0})
+    with pytest.raises(FuzzyError, match=r"unknown \['E3'\] \(did you mean E2\?\)"):
+        fc.evaluate({"E3": 1.0, "Vr": 0.0})
 
 
 def random_engine(

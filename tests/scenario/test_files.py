@@ -35,7 +35,7 @@ def test_resolve_names_groups_and_files(tmp_path):
     [
         (
             "duration_s: 10\nhost: {speed_kmh: 50, set_speed_kmh: 60}\nwind: 3\n",
-            r"mine.yaml: wind: Extra inputs are not permitted",
+            r"mine.yaml: wind: unknown key \(valid keys: ",
         ),
         (
             "duration_s: 10\nhost: {speed_kmh: 50, set_speed_kmh: 60}\n"

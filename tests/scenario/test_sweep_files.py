@@ -76,7 +76,7 @@ parameters:
         (("{min: 1300, max: 1700}", "{min: -5, max: 1700}"), "body.mass"),
         (("samples: 50", "samples: 0"), "samples: Input should be greater than or equal to 1"),
         (("seed: 3", "seed: 3\ncontroller: lqr"), "controller: unknown controller 'lqr'"),
-        (("seed: 3", "seed: 3\nsurprise: 1"), "surprise: Extra inputs are not permitted"),
+        (("seed: 3", "seed: 3\nsurprise: 1"), "surprise: unknown key (valid keys: "),
         (("[0.06, 0.09]", "[]"), "base_gains[0]"),
         ((BASE[BASE.index("parameters:") :], "parameters: {}\n"), "parameters: Dictionary should"),
     ],

@@ -50,7 +50,7 @@ def broken(edit):
             ),
             "speed_ratio must be strictly increasing",
         ),
-        (lambda d: d["body"].update(colour="red"), r"body.colour: Extra inputs are not permitted"),
+        (lambda d: d["body"].update(colour="red"), r"body.colour: unknown key \(valid keys: "),
         (lambda d: d.pop("brakes"), r"brakes: Field required"),
         (
             lambda d: d["road"].update(adhesion="high"),

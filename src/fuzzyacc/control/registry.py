@@ -23,12 +23,12 @@ Adding a controller is one class meeting :class:`.base.Controller` and one call:
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import did_you_mean, has_module, require
 from .acc import ACC
 from .base import Context, Controller
 from .peers import IDM, SumoACC
@@ -36,23 +36,32 @@ from .peers import IDM, SumoACC
 
 @dataclass(frozen=True)
 class ControllerSpec:
-    """A registered controller: its ``name``, ``build(context) -> controller`` and
-    whether it is ``compiled`` (an :class:`.acc.ACC`, whose arrays the compiled closed
-    loop steps; any other runs in the loop stepped from Python)."""
+    """A registered controller: its ``name``, ``build(context) -> controller``, whether
+    it is ``compiled`` (an :class:`.acc.ACC`, whose arrays the compiled closed loop
+    steps; any other runs in the loop stepped from Python), a one-line ``summary``, and
+    the ``extra`` (``pip install 'fuzzyacc[extra]'``) holding the ``modules`` it needs."""
 
     name: str
     build: Callable[[Context], Controller]
     compiled: bool = False
     summary: str = ""
+    extra: str = ""
+    modules: tuple[str, ...] = ()
+
+    @property
+    def installed(self) -> bool:
+        """Whether the modules it needs can be imported."""
+        return all(has_module(m) for m in self.modules)
 
 
 _REGISTRY: dict[str, ControllerSpec] = {}
 
 
 def register(name: str, build: Callable[[Context], Controller], *, compiled: bool = False,
-             summary: str = "") -> ControllerSpec:  # fmt: skip
+             summary: str = "", extra: str = "",
+             modules: tuple[str, ...] = ()) -> ControllerSpec:  # fmt: skip
     """Register (or replace) controller ``name``; returns its spec."""
-    spec = ControllerSpec(name, build, compiled, summary)
+    spec = ControllerSpec(name, build, compiled, summary, extra, modules)
     _REGISTRY[name] = spec
     return spec
 
@@ -67,10 +76,14 @@ def names() -> tuple[str, ...]:
     return tuple(_REGISTRY)
 
 
+def installed() -> tuple[str, ...]:
+    """The registered controllers whose optional dependencies are installed."""
+    return tuple(n for n, spec in _REGISTRY.items() if spec.installed)
+
+
 def unknown(name: str, where: str = "controller") -> str:
     """The message for a name that is not registered, with the nearest one."""
-    near = difflib.get_close_matches(name, names(), n=1)
-    hint = f" (did you mean {near[0]}?)" if near else ""
+    hint = did_you_mean(name, names())
     return f"{where}: unknown controller {name!r}{hint}; one of {', '.join(names())}"
 
 
@@ -126,8 +139,13 @@ def _law(cls) -> Callable[[Context], Clipped]:
     return build
 
 
+_MPC_MODULES = ("osqp", "scipy")
+
+
 def _mpc(c: Context):
-    from .mpc import MPC  # scipy and osqp: only when asked for
+    for module in _MPC_MODULES:
+        require(module, "mpc", "the mpc controller")
+    from .mpc import MPC
 
     return MPC(c.set_speed, c.dt, c.limits.a_min, c.limits.a_max, time_gap=c.time_gap)
 
@@ -135,5 +153,6 @@ def _mpc(c: Context):
 register("fuzzy-pid", _acc(True), compiled=True, summary="the paper's fuzzy-PID ACC")
 register("pid", _acc(False), compiled=True, summary="the ACC with fixed (base) gains")
 register("sumo-acc", _law(SumoACC), summary="SUMO's ACC car-following model")
-register("mpc", _mpc, summary="an openpilot-style longitudinal MPC")
+register("mpc", _mpc, summary="an openpilot-style longitudinal MPC", extra="mpc",
+         modules=_MPC_MODULES)  # fmt: skip
 register("idm", _law(IDM), summary="the Intelligent Driver Model")

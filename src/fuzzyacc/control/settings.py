@@ -27,6 +27,9 @@ NonNegative = Annotated[float, Field(ge=0)]
 Triple = tuple[float, float, float]
 
 PROFILES = ("paper", "iso15622")
+#: the saturation profile wherever none is named: the paper's, the controller as designed
+#: (a scenario's own comes first: every file of the standard suite names iso15622)
+DEFAULT_PROFILE = "paper"
 POLICIES = ("constant-time-gap", "variable-headway", "paper")
 _SHIPPED = "fuzzyacc:data/control/acc.yaml"
 
@@ -174,7 +177,7 @@ def load_settings(path=None) -> ACCSettings:
     if not isinstance(user, dict):
         validate(ACCSettings, user, path, "settings")  # raises: names the file
     if "source" in user:
-        raise FormatError(path, None, "source: Extra inputs are not permitted")
+        raise FormatError(path, None, "source: unknown key (fuzzyacc sets it: the file's name)")
     return settings_from_mapping(user, path)
 
 

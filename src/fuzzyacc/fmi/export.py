@@ -16,8 +16,8 @@ from pathlib import Path
 import yaml
 
 from ..atomic import atomic_path
-from ..control.settings import PROFILES, load_settings
-from ..errors import FuzzyaccError
+from ..control.settings import DEFAULT_PROFILE, PROFILES, load_settings
+from ..errors import FuzzyaccError, require
 from ..vehicle import DEFAULT_DT, load_vehicle
 
 CONTROLLER_MODEL = "FuzzyaccACC"
@@ -43,15 +43,12 @@ def _plain(x):
 def _build(out, model: str, base: str, what: str, config: dict, files: dict) -> Path:
     """Write the script, ``fmu.yaml`` and ``files`` (name in the FMU: source path) to a
     folder and build ``out`` from it."""
-    try:
-        from pythonfmu.builder import FmuBuilder
-    except ImportError:
-        raise FuzzyaccError("FMU export needs pythonfmu: pip install 'fuzzyacc[fmi]'") from None
+    require("pythonfmu", "fmi", "FMU export")
+    from pythonfmu.builder import FmuBuilder
+
     out = Path(out)
     if out.suffix != ".fmu":
         raise FuzzyaccError(f"--out: {out} must end in .fmu")
-    if not out.parent.is_dir():
-        raise FuzzyaccError(f"--out: folder {out.parent} does not exist")
     with tempfile.TemporaryDirectory(prefix="fuzzyacc-fmu-") as tmp:
         tmp = Path(tmp)
         script = tmp / f"{model}.py"
@@ -78,9 +75,10 @@ def _vehicle_files(vehicle: str) -> tuple[str, dict]:
     return vehicle, {}
 
 
-def export_controller(out, settings=None, controller: str = "fuzzy-pid", profile: str = "paper",
-                      policy: str = "constant-time-gap", control_step: float = 0.02,
-                      lower_controller: bool = False, vehicle: str = "c-class-hatchback",
+def export_controller(out, settings=None, controller: str = "fuzzy-pid",
+                      profile: str = DEFAULT_PROFILE, policy: str = "constant-time-gap",
+                      control_step: float = 0.02, lower_controller: bool = False,
+                      vehicle: str = "c-class-hatchback",
                       set_speed: float = 25.0) -> Path:  # fmt: skip
     """Our ACC as an FMU at ``out`` (``.fmu``): ``settings`` a settings file (merged over
     the shipped ones, as ``--settings``), ``controller`` fuzzy-pid or pid, the saturation

@@ -18,6 +18,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from ..errors import did_you_mean
 from . import defuzz
 from ._plan import Plan, build_plan
 from .errors import FuzzyError
@@ -154,15 +155,21 @@ class Engine:
         flat = x.reshape(-1, len(self.inputs))
         return self._evaluate_flat(flat).reshape(*x.shape[:-1], len(self.outputs))
 
-    def evaluate(self, inputs: Mapping[str, object]) -> dict[str, np.ndarray]:
-        """Evaluate on named inputs (arrays broadcast together); returns named outputs."""
+    def evaluate(self, inputs: Mapping[str, object]) -> dict[str, np.ndarray | float]:
+        """Evaluate on named inputs (arrays broadcast together); returns named outputs,
+        arrays of the inputs' common shape, or floats when every input is a scalar."""
         missing = [n for n in self.input_names if n not in inputs]
         extra = [n for n in inputs if n not in self.input_names]
         if missing or extra:
+            # one unknown in place of one missing: that is the one meant
+            one_for_one = len(extra) == len(missing) == 1
+            hint = did_you_mean(extra[0], missing or self.input_names) if extra else ""
+            if one_for_one:
+                hint = f" (did you mean {missing[0]}?)"
             raise FuzzyError(
                 f"engine '{self.name}': inputs {self.input_names} expected"
                 + (f"; missing {missing}" if missing else "")
-                + (f"; unknown {extra}" if extra else "")
+                + (f"; unknown {extra}{hint}" if extra else "")
             )
         arrays = np.broadcast_arrays(
             *(np.asarray(inputs[n], dtype=float) for n in self.input_names)
@@ -170,6 +177,8 @@ class Engine:
         shape = arrays[0].shape
         flat = np.stack([a.reshape(-1) for a in arrays], axis=1)
         y = self._evaluate_flat(flat)
+        if shape == ():
+            return {o.name: float(y[0, k]) for k, o in enumerate(self.outputs)}
         return {o.name: y[:, k].reshape(shape) for k, o in enumerate(self.outputs)}
 
     def _evaluate_flat(self, x: np.ndarray) -> np.ndarray:

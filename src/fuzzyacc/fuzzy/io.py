@@ -6,6 +6,7 @@ from importlib import resources
 from pathlib import Path
 
 from ..atomic import write_text
+from ..errors import did_you_mean
 from . import fis, fll, yamlio
 from .engine import Engine
 from .errors import FormatError
@@ -45,7 +46,6 @@ def builtin_engine(name: str) -> Engine:
     target = files / f"{name}.yaml"
     if not target.is_file():
         known = sorted(p.name[:-5] for p in files.iterdir() if p.name.endswith(".yaml"))
-        raise FormatError(
-            name, None, f"no built-in engine of that name (known: {', '.join(known)})"
-        )
+        raise FormatError(name, None, f"no built-in engine of that name{did_you_mean(name, known)} "
+                          f"(known: {', '.join(known)})")  # fmt: skip
     return yamlio.loads(target.read_text(encoding="utf-8"), f"fuzzyacc:data/fuzzy/{name}.yaml")

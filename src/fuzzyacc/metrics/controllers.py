@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..control.registry import controller_spec, names
+from ..control.settings import DEFAULT_PROFILE
 from .suite import run_suite
 
 # metric: (family, better) with better "min", "max", "false" (False wins), "true"
@@ -43,7 +44,7 @@ METRICS = {
 FAMILIES = ("safety", "comfort", "tracking")
 
 
-def compare_controllers(scenarios, controllers=None, profile: str = "iso15622",
+def compare_controllers(scenarios, controllers=None, profile: str = DEFAULT_PROFILE,
                         settings=None, progress=None):  # fmt: skip
     """``(runs, table)``: every run's DataFrame with a ``controller`` column, and one
     row per scenario and controller with the suite's figures and ``step_cost_us``.

@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..control.saturation import load_profiles
+from ..control.settings import DEFAULT_PROFILE
 from ..sim.closed_loop import simulate
 from .comfort import comfort_metrics
 from .run import run_metrics
@@ -70,7 +71,7 @@ def _batches(durations):
     return out
 
 
-def run_suite(scenarios, profile: str = "iso15622", controller: str = "fuzzy-pid",
+def run_suite(scenarios, profile: str = DEFAULT_PROFILE, controller: str = "fuzzy-pid",
               settings=None, progress=None, timed: bool = False):  # fmt: skip
     """``(runs, rows)``: the DataFrame of every run of ``controller`` (a name of
     :func:`fuzzyacc.control.registry.names`) and one dict of figures per scenario.

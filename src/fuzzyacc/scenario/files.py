@@ -38,7 +38,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..control.settings import POLICIES, PROFILES
-from ..errors import FormatError, FuzzyaccError
+from ..errors import FormatError, FuzzyaccError, did_you_mean
 from ..figures import REFERENCE_KEYS
 from ..files import read_text
 from ..units import kmh_to_ms
@@ -483,7 +483,8 @@ def suite_names(suite: str) -> list[str]:
 def load_builtin(name: str, seed: int | None = None) -> tuple[Scenario, Reference | None]:
     files = builtin_files()
     if name not in files:
-        raise FormatError(name, None, f"no such built-in scenario (known: {', '.join(files)})")
+        raise FormatError(name, None, f"no such built-in scenario{did_you_mean(name, files)}; "
+                          "`fuzzyacc list scenarios` lists them")  # fmt: skip
     where = f"fuzzyacc:data/scenarios/{name}.yaml"
     text = files[name].read_text(encoding="utf-8")
     return parse_scenario(load_yaml(text, where), where, name, Path(str(files[name])).parent, seed)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..errors import FormatError
+from ..errors import FormatError, did_you_mean
 from .files import builtin_files, load_builtin, load_scenario_file, suite_names
 from .paper import PAPER_NAMES
 
@@ -28,7 +28,6 @@ def resolve(spec: str, seed: int | None = None) -> list:
         return [load_scenario_file(path, seed)]
     if spec in builtin_files():
         return [load_builtin(spec, seed)]
-    known = ", ".join([*GROUPS, *builtin_files()])
-    raise FormatError(
-        spec, None, f"no such scenario file, built-in scenario or group (known: {known})"
-    )
+    hint = did_you_mean(spec, [*GROUPS, *builtin_files()])
+    raise FormatError(spec, None, f"no such scenario file, built-in scenario or group{hint}; "
+                      "`fuzzyacc list scenarios` lists the built-in ones")  # fmt: skip

@@ -12,7 +12,7 @@ import math
 from importlib import resources
 from pathlib import Path
 
-from ..errors import FormatError
+from ..errors import FormatError, did_you_mean
 from ..units import kmh_to_ms, ms_to_kmh
 from .scenario import Scenario
 from .traces import Trace, read_pair, read_platoon, read_trace
@@ -43,8 +43,14 @@ def _platoons() -> dict[str, list[Path]]:
     return out
 
 
-def _known() -> str:
-    return ", ".join(["openacc", *_platoons(), *(_short(s) for s in bundled_pairs())])
+def bundled_names() -> list[str]:
+    """Every bundled name a trace can be given by: ``openacc``, the platoons, the pairs."""
+    return ["openacc", *_platoons(), *(_short(s) for s in bundled_pairs())]
+
+
+def _unknown(spec: str) -> str:
+    return (f"no such trace file, folder or bundled trace{did_you_mean(spec, bundled_names())}; "
+            "`fuzzyacc list traces` lists the bundled ones")  # fmt: skip
 
 
 def _bundled(spec: str) -> Path | None:
@@ -67,9 +73,7 @@ def resolve_traces(spec: str, **csv_options) -> list[Trace]:
         return [read_pair(p) for p in _platoons()[spec]]
     found = _bundled(spec)
     if found is None:
-        raise FormatError(
-            spec, None, f"no such trace file, folder or bundled trace (known: {_known()})"
-        )
+        raise FormatError(spec, None, _unknown(spec))
     return [read_pair(found)]
 
 

@@ -28,7 +28,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..control.registry import names, unknown
-from ..control.settings import settings_from_mapping, shipped_mapping
+from ..control.settings import DEFAULT_PROFILE, settings_from_mapping, shipped_mapping
 from ..errors import FormatError
 from ..files import read_text
 from ..validate import load_yaml, validate
@@ -63,7 +63,7 @@ class SweepFile(_Strict):
     ]
     metrics: list[str] | None = None
     batch: Annotated[int, Field(ge=1, le=100_000)] = 512
-    profile: Literal["paper", "iso15622"] = "iso15622"
+    profile: Literal["paper", "iso15622"] = DEFAULT_PROFILE
     controller: str = "fuzzy-pid"
     worst: Worst = Worst()
 

@@ -23,6 +23,7 @@ import numpy as np
 
 from ..control.registry import controller_spec, make_controller
 from ..control.safe_distance import SafeDistance
+from ..control.settings import DEFAULT_PROFILE
 from ..scenario._kernels import (
     RD_DROPOUT,
     RD_LATENCY,
@@ -166,7 +167,7 @@ class Batch:
 def run_arrays(
     scenarios,
     control_dt: float = 0.02,
-    profile: str = "paper",
+    profile: str = DEFAULT_PROFILE,
     controller: str = "fuzzy-pid",
     car: Vehicle | None = None,
     every: int = 1,
@@ -205,31 +206,50 @@ def run_arrays(
 def simulate(
     scenarios,
     control_dt: float = 0.02,
-    profile: str = "paper",
+    profile: str = DEFAULT_PROFILE,
     controller: str = "fuzzy-pid",
     car: Vehicle | None = None,
     settings=None,
     ahead=None,
     timed: bool = False,
 ):
-    """Run scenarios (:class:`fuzzyacc.scenario.scenario.Scenario`) together, each with
-    its own safe-distance policy, under ``controller`` (a name of
-    :func:`fuzzyacc.control.registry.names`); returns a DataFrame (columns in the module
-    doc).
+    """Run scenarios together in closed loop, one batch, and return their records.
 
-    A scenario's own ``vehicle``, ``profile`` (saturation) and ``control_dt`` take the
-    place of the arguments, which are the defaults; scenarios that differ in them run
-    in separate batches. ``settings`` are the ACC's
-    (:func:`fuzzyacc.control.settings.load_settings`); ``ahead`` makes platoons
-    (:func:`run_arrays`; one batch).
+    Parameters
+    ----------
+    scenarios : iterable of Scenario
+        Each with its own safe-distance policy; a scenario's own ``vehicle``,
+        ``profile`` and ``control_dt`` take the place of the arguments below, which are
+        the defaults (scenarios that differ in them run in separate batches). A
+        scenario whose host is a plant FMU (``plant_fmu``) runs against it.
+    control_dt : float
+        The upper controller's step (s); the lower controller and the plant step at the
+        plant's 4 ms inside it.
+    profile : str
+        Saturation profile: ``paper`` or ``iso15622``.
+    controller : str
+        A registered controller (``fuzzyacc list controllers``). The ACC (``fuzzy-pid``
+        and ``pid``) runs in the compiled loop, any other in the loop stepped from
+        Python, which gives the same records to the bit for the ACC.
+    car : Vehicle, optional
+        The host car (the built-in one by default).
+    settings : ACCSettings, optional
+        The ACC's settings (``fuzzyacc.control.settings.load_settings``).
+    ahead : array of int, optional
+        Platoons: each row's car ahead (-1: its scenario's lead; see ``run_arrays``).
+    timed : bool
+        Step from Python and time the controller's step: ``frame.attrs["step_cost_us"]``
+        is its mean wall time per car and control step (µs); a controller's own
+        channels (the MPC's) become columns too.
 
-    A compiled controller (the ACC, ``fuzzy-pid`` and ``pid``) runs in the compiled
-    loop, any other in the loop stepped from Python (:mod:`.stepped`), which gives the
-    same records to the bit for the ACC. There, or with ``timed``, the controller's
-    step is timed: ``frame.attrs["step_cost_us"]`` is its mean wall time per car and
-    control step (µs), and a controller's own channels (the MPC's) are columns too.
-    A scenario whose host is a plant FMU (``plant_fmu``) runs against it
-    (:mod:`.fmu_plant`)."""
+    Returns
+    -------
+    pandas.DataFrame
+        One row per recorded control step and scenario, SI units: ``scenario, t, speed,
+        acceleration, a_des, gap, d_safe, lead_speed, radar_range, mode, holding, gear,
+        throttle, brake_pressure, position, lead_id`` (the module's documentation says
+        what each is).
+    """
     import pandas as pd
 
     scenarios = list(scenarios)

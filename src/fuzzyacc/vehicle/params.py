@@ -15,7 +15,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from ..errors import FormatError
+from ..errors import FormatError, did_you_mean
 from ..files import read_text
 from ..validate import load_yaml, validate
 
@@ -196,6 +196,12 @@ def parse_vehicle(data, path="<data>") -> VehicleParams:
     return validate(VehicleParams, data, path)
 
 
+def builtin_vehicles() -> list[str]:
+    """The names of the vehicles shipped with fuzzyacc."""
+    folder = resources.files("fuzzyacc") / "data" / "vehicles"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
 def load_vehicle(spec: str | Path = "c-class-hatchback") -> VehicleParams:
     """Load a vehicle file, or a built-in vehicle by name."""
     path = Path(spec)
@@ -204,6 +210,9 @@ def load_vehicle(spec: str | Path = "c-class-hatchback") -> VehicleParams:
     else:
         target = resources.files("fuzzyacc") / "data" / "vehicles" / f"{spec}.yaml"
         if not target.is_file():
-            raise FormatError(spec, None, "no such vehicle file or built-in vehicle")
+            known = builtin_vehicles()
+            hint = did_you_mean(spec, known)
+            raise FormatError(spec, None, f"no such vehicle file or built-in vehicle{hint} "
+                              f"(known: {', '.join(known)})")  # fmt: skip
         text, where = target.read_text(encoding="utf-8"), f"fuzzyacc:data/vehicles/{spec}.yaml"
     return parse_vehicle(load_yaml(text, where), where)
