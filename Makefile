@@ -4,11 +4,17 @@ VENV := .venv
 PEERS := .venv-peers
 export FUZZYACC_PEERS_PYTHON := $(abspath $(PEERS))/bin/python
 
-.PHONY: run test lint bench peers fuzzylite-tool browser clean
+.PHONY: run test lint docs bench peers fuzzylite-tool browser clean
 
-$(VENV)/.installed: pyproject.toml
+# the core install alone for the main job; everything (all extras, the test tools) for
+# the suite
+$(VENV)/.core: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/python -m pip install -q --upgrade pip
+	$(VENV)/bin/python -m pip install -q -e .
+	touch $@
+
+$(VENV)/.installed: $(VENV)/.core
 	$(VENV)/bin/python -m pip install -q -e ".[test]"
 	touch $@
 
@@ -39,12 +45,16 @@ browser:
 	      chromium chromium-driver) >/dev/null 2>&1 || echo "note: could not install chromium"; \
 	  else echo "note: chromium is not installed (needs root and apt-get)"; fi; }
 
-run: $(VENV)/.installed
+run: $(VENV)/.core
 	$(VENV)/bin/fuzzyacc run paper --out out --json out/paper.jsonl
 
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check src tests bench
 	$(VENV)/bin/ruff format --check src tests bench
+
+# the documentation site and its API reference, under out/site (warnings are errors)
+docs: $(VENV)/.installed
+	$(VENV)/bin/python -m mkdocs build --strict
 
 # two workers, a test file each at a time (its module fixtures run once): the suite's
 # heavy files (the MPC on the standard suite, the kernels' first compile) split over

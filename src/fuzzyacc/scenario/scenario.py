@@ -71,6 +71,35 @@ class Scenario:
     time_gap: float | None = None  # s: overrides the policy's time gap
     plant_fmu: FmuPlantSpec | None = None  # the host is this plant FMU, not our car
 
+    @classmethod
+    def from_dict(cls, data: dict, name: str = "scenario", base=None, seed: int | None = None):
+        """A scenario from a mapping of a scenario file's fields, validated as a file is.
+
+        Parameters
+        ----------
+        data : dict
+            The fields of a scenario file (docs/scenarios.md), in the units of its keys
+            (``speed_kmh``, ``gap_m``, ...).
+        name : str
+            The scenario's name; errors name it (``<name>: host.speed_kmh: ...``).
+        base : path, optional
+            The folder that files it names (vehicles, traces) are relative to; the
+            working folder by default.
+        seed : int, optional
+            Overrides the run seed (ranges, the radar's noise).
+
+        Returns
+        -------
+        Scenario
+            In SI units.
+        """
+        from pathlib import Path
+
+        from .files import parse_scenario
+
+        where = f"<{name}>"
+        return parse_scenario(data, where, name, Path(base) if base else Path.cwd(), seed)[0]
+
     def grade_at(self, position) -> np.ndarray:
         """Grade (rise over run) at ``position`` (m driven): piecewise linear between the
         road's knots, held beyond them."""
