@@ -457,7 +457,10 @@ def step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_ta
         for j in range(hi - lo):
             table_lookup(fc_table, Kc, FC, xfc, dkfc, j)
     elif engines:
-        fast_eval_serial(xfc, fb, ib, bb, fc_meta, fc_cmax, 1, dkfc)
+        # one chunk as an int64, not a literal 1: a literal is a signature of its own,
+        # which compiled the engine a second time (121 s) beside the one every other
+        # caller uses
+        fast_eval_serial(xfc, fb, ib, bb, fc_meta, fc_cmax, np.int64(1), dkfc)
     n = 0
     for b in range(lo, hi):
         j = b - lo
@@ -471,7 +474,7 @@ def step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_ta
         for j in range(n):
             table_lookup(cc_table, Kc, CC, xcc, dkcc, j)
     elif engines and n > 0:
-        fast_eval_serial(xcc[:n], fb, ib, bb, cc_meta, cc_cmax, 1, dkcc[:n])
+        fast_eval_serial(xcc[:n], fb, ib, bb, cc_meta, cc_cmax, np.int64(1), dkcc[:n])
     for b in range(hi - 1, lo - 1, -1):  # back in place: a row's slot is never after it
         k = int(A[b, A_SLOT])
         if k >= 0:
