@@ -69,6 +69,11 @@ def check_output(option: str, path, folder: bool = False) -> Path | None:
     return path
 
 
+def json_and_report(args) -> tuple[Path | None, Path | None]:
+    """``--json`` and ``--report``, checked (:func:`check_output`)."""
+    return check_output("--json", args.json), check_output("--report", args.report)
+
+
 def save_figure(fig, path: Path, dpi: int = 110) -> None:
     """Write a matplotlib figure atomically."""
     with atomic_path(path) as tmp:

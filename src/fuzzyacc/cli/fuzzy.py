@@ -35,7 +35,6 @@ def _resolution(text: str | None):
 def _write_surface(engine, out_dir: Path, points: int) -> Path:
     from ..report.surface import plot_surface
 
-    out_dir.mkdir(parents=True, exist_ok=True)
     target = out_dir / f"surface_{engine.name}.png"
     surface = control_surface(engine, points=points)
     save_figure(plot_surface(surface, title=f"{engine.name}: control surface"), target, dpi=120)

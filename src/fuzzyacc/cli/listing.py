@@ -47,11 +47,14 @@ def _suites():
 def _traces():
     from ..scenario.recorded import bundled_names, bundled_pairs
 
+    names = bundled_names()  # openacc, then the platoons, then the pairs
     pairs = len(bundled_pairs())
-    for name in bundled_names():
-        what = f"every bundled pair ({pairs})" if name == "openacc" else ""
-        yield name, what or ("a platoon's pairs" if name.startswith("platoon") and
-                             "_" not in name else "an OpenACC leader/follower pair")  # fmt: skip
+    platoons = len(names) - 1 - pairs
+    yield names[0], f"every bundled pair ({pairs})"
+    for name in names[1 : 1 + platoons]:
+        yield name, "a platoon's pairs"
+    for name in names[1 + platoons :]:
+        yield name, "an OpenACC leader/follower pair"
 
 
 def _engines():

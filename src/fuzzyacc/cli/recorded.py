@@ -6,7 +6,7 @@ from ..atomic import write_text
 from ..control.settings import POLICIES
 from ..report.html import cell
 from ..units import kmh_to_ms, ms_to_kmh
-from .common import UserError, check_output, controller_arguments, json_lines
+from .common import UserError, controller_arguments, json_and_report, json_lines
 
 FREQUENCIES_HZ = (0.01, 0.02, 0.04, 0.07, 0.1, 0.2, 0.4)
 
@@ -31,15 +31,11 @@ def _set_speed(args):
     return float(kmh_to_ms(args.set_speed))
 
 
-def _outputs(args):
-    return check_output("--json", args.json), check_output("--report", args.report)
-
-
 def cmd_replay(args) -> None:
     from ..metrics.replay import replay
     from ..scenario.recorded import resolve_traces
 
-    json_out, report = _outputs(args)
+    json_out, report = json_and_report(args)
     traces = resolve_traces(args.trace, **_trace_options(args))
     results = replay(traces, _set_speed(args), args.policy, **_run_options(args))
     rows = []
@@ -74,7 +70,7 @@ def cmd_platoon(args) -> None:
     from ..report.replay import verdict
     from ..scenario.recorded import resolve_platoon
 
-    json_out, report = _outputs(args)
+    json_out, report = json_and_report(args)
     if not 1 <= args.cars <= 50:
         raise UserError(f"--cars: must be 1 to 50, got {args.cars}")
     trace = resolve_platoon(args.trace, **_trace_options(args))

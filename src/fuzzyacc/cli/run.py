@@ -51,7 +51,6 @@ def cmd_run(args) -> None:
         write_text(json_out, json_lines(rows))
         print(f"\nwrote {json_out}")
     if out:
-        out.mkdir(parents=True, exist_ok=True)
         for scenario, ref in cases:
             stem = f"fig{ref.figure}-{scenario.name}" if ref and ref.figure else scenario.name
             title = scenario.name + (

@@ -6,8 +6,8 @@ from __future__ import annotations
 from ..atomic import write_text
 from .common import (
     UserError,
-    check_output,
     controller_arguments,
+    json_and_report,
     json_lines,
     profile_argument,
     progress,
@@ -20,10 +20,6 @@ SHOWN = ("scenario", "beyond_authority", "safety_pass", "iso_pass", "collision_s
          "takeover_request_s", "min_gap_m", "min_time_gap_s", "min_decel_2s")  # fmt: skip
 
 
-def _outputs(args):
-    return check_output("--json", args.json), check_output("--report", args.report)
-
-
 def cmd_suite(args) -> None:
     import pandas as pd
 
@@ -31,7 +27,7 @@ def cmd_suite(args) -> None:
     from ..metrics.suite import run_suite
     from ..scenario.library import resolve
 
-    json_out, report = _outputs(args)
+    json_out, report = json_and_report(args)
     cases = resolve(args.suite, seed=seed(args.seed))  # every file is checked first
     settings = load_settings(args.settings)
     bar, update = progress(f"suite {args.suite}")
@@ -85,7 +81,7 @@ def cmd_compare(args) -> None:
     from ..metrics.controllers import compare_controllers, totals
     from ..scenario.library import resolve
 
-    json_out, report = _outputs(args)
+    json_out, report = json_and_report(args)
     controllers = _controller_list(args.controllers)
     settings = load_settings(args.settings)
     cases = resolve(args.suite, seed=seed(args.seed))  # every file is checked first

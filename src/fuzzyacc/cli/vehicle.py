@@ -18,7 +18,6 @@ def cmd_vehicle(args) -> None:
     width = max(len(r[0]) for r in figures.table())
     for name, ours, theirs in figures.table():
         print(f"  {name:<{width}}  {ours:>16}   ({theirs})")
-    out.mkdir(parents=True, exist_ok=True)
     save_figure(plots.tractive_force(car), out / "vehicle_tractive_force.png")
     save_figure(plots.shift_map(car), out / "vehicle_shift_map.png")
     save_figure(plots.engine_map(car), out / "vehicle_engine_map.png")

@@ -21,7 +21,7 @@ from . import _kernels as K
 from .fuzzy_pid import FuzzyPID
 from .safe_distance import SafeDistance
 from .saturation import load_profiles
-from .settings import shipped_settings
+from .settings import DEFAULT_PROFILE, shipped_settings
 
 
 class ACC:
@@ -44,7 +44,7 @@ class ACC:
         self,
         set_speed,
         dt: float,
-        profile: str = "paper",
+        profile: str = DEFAULT_PROFILE,
         policy="constant-time-gap",
         scheduled: bool = True,
         settings=None,
@@ -56,8 +56,9 @@ class ACC:
         self.settings = settings = settings or shipped_settings()
         self.profile = load_profiles(settings)[profile]
         names = [policy] * b if isinstance(policy, str) else list(policy)
-        self._policy_time_gap = SafeDistance.of(names, settings).time_gap
-        self.policy = SafeDistance.of(names, settings, time_gap)  # NaN: the policy's own
+        own = SafeDistance.of(names, settings)
+        self._policy_time_gap = own.time_gap
+        self.policy = own.with_time_gap(time_gap)  # NaN: the policy's own
         lo, hi = self.profile.a_min, self.profile.a_max
         self.cc, self.fc = (
             FuzzyPID(getattr(settings, w), settings.engine(w), dt, lo, hi, fixed=not scheduled)

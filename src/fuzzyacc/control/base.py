@@ -17,6 +17,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from .saturation import SaturationProfile, load_profiles
+from .settings import DEFAULT_PROFILE
 
 
 @runtime_checkable
@@ -57,7 +58,7 @@ class Context:
 
     set_speed: np.ndarray
     dt: float
-    profile: str = "paper"
+    profile: str = DEFAULT_PROFILE
     policy: tuple[str, ...] | str = "constant-time-gap"
     time_gap: np.ndarray | None = None
     settings: object = None

@@ -32,6 +32,7 @@ from ..errors import did_you_mean, has_module, require
 from .acc import ACC
 from .base import Context, Controller
 from .peers import IDM, SumoACC
+from .settings import DEFAULT_PROFILE
 
 
 @dataclass(frozen=True)
@@ -94,7 +95,7 @@ def controller_spec(name: str) -> ControllerSpec:
     return _REGISTRY[name]
 
 
-def make_controller(name: str, set_speed, dt: float, profile: str = "paper",
+def make_controller(name: str, set_speed, dt: float, profile: str = DEFAULT_PROFILE,
                     policy="constant-time-gap", time_gap=None,
                     settings=None) -> Controller:  # fmt: skip
     """Controller ``name`` for a batch of cars (the fields of :class:`.base.Context`)."""

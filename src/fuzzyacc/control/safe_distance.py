@@ -61,10 +61,15 @@ class SafeDistance:
         names = [policies] if isinstance(policies, str) else list(policies)
         known = {p: policy_params(p, settings) for p in dict.fromkeys(names)}  # once a name
         own = cls(*(np.array([known[p][f] for p in names], dtype=float) for f in _FIELDS))
+        return own.with_time_gap(time_gap)
+
+    def with_time_gap(self, time_gap=None) -> SafeDistance:
+        """These policies with the drivers' time-gap settings ``time_gap`` (B,) s in place
+        of theirs where given (not NaN); None: unchanged."""
         if time_gap is None:
-            return own
-        tg = np.broadcast_to(np.asarray(time_gap, dtype=float), own.time_gap.shape)
-        return replace(own, time_gap=np.where(np.isnan(tg), own.time_gap, tg))
+            return self
+        tg = np.broadcast_to(np.asarray(time_gap, dtype=float), self.time_gap.shape)
+        return replace(self, time_gap=np.where(np.isnan(tg), self.time_gap, tg))
 
     def rows(self) -> np.ndarray:
         """The per-row parameter array of :mod:`._kernels` (``R_D0 .. R_HMAX`` filled)."""

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..control.settings import DEFAULT_PROFILE
 from ..errors import FuzzyaccError
 from ..sim.closed_loop import Batch, run_frame
 from ..sim.sensing import Sensing, record_command
@@ -62,7 +63,7 @@ def cosimulate(scenario, controller_fmu, plant_fmu, step: float = 0.02, settings
     if not isinstance(plant_fmu, FmuPlantSpec):
         plant_fmu = FmuPlantSpec(str(plant_fmu), _same(_CAR_INPUTS), _same(_CAR_OUTPUTS),
                                  (("track_a_des", float(not lower)),), "initial_speed")  # fmt: skip
-    bt = Batch([scenario], step, scenario.profile or "paper", None, None, 1, settings, None)
+    bt = Batch([scenario], step, scenario.profile or DEFAULT_PROFILE, None, None, 1, settings, None)
     gap = scenario.time_gap if scenario.time_gap is not None else 0.0
     _check_policy(starts, controller_fmu, scenario)
     acc_spec = FmuPlantSpec(str(controller_fmu), _same(_ACC_INPUTS), _same(_ACC_OUTPUTS))

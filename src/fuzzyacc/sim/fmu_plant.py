@@ -14,13 +14,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..control.settings import DEFAULT_PROFILE
 from ..vehicle.fmu import PlantFMU
 from .closed_loop import Batch
 from .sensing import Sensing, record_command
 
 
 def run_fmu_plant(scenario, controller: str = "fuzzy-pid", control_dt: float = 0.02,
-                  profile: str = "paper", car=None, settings=None, every: int = 1):  # fmt: skip
+                  profile: str = DEFAULT_PROFILE, car=None, settings=None,
+                  every: int = 1):  # fmt: skip
     """Run ``scenario`` against its ``plant_fmu``; returns ``(t, rec)`` as
     :func:`.closed_loop.run_arrays` for a batch of one (an FMU runs once at a time in a
     process: :class:`fuzzyacc.vehicle.fmu.PlantFMU`)."""

@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 
+from ..control.settings import DEFAULT_PROFILE
 from ._loop import U_DSAFE, U_FOLLOW, U_HOLD, U_N, act_step
 from .closed_loop import Batch
 from .sensing import Sensing
@@ -25,7 +26,7 @@ def run_stepped(
     scenarios,
     controller: str = "fuzzy-pid",
     control_dt: float = 0.02,
-    profile: str = "paper",
+    profile: str = DEFAULT_PROFILE,
     car=None,
     every: int = 1,
     settings=None,

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import FuzzyaccError
+from ..errors import FuzzyaccError, require
 
 #: Our signals a plant FMU may take as inputs (name: unit).
 PLANT_INPUTS = {
@@ -49,11 +49,9 @@ LOWER_NEEDS = ("gear", "engine_speed", "converter_locked")
 
 
 def _fmpy():
-    try:
-        import fmpy
-        import fmpy.fmi2
-    except ImportError:
-        raise FuzzyaccError("fmu: FMUs need fmpy: pip install 'fuzzyacc[fmi]'") from None
+    require("fmpy.fmi2", "fmi", "a plant FMU")
+    import fmpy
+
     return fmpy
 
 
