@@ -10,6 +10,7 @@ nav:
   - Peers: peers.md
   - Recorded traffic: traffic.md
   - Sweeps: sweeps.md
+  - Tuning: tuning.md
   - The vehicle: vehicle.md
   - The fuzzy engine: fuzzy.md
   - FMI: fmi.md

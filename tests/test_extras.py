@@ -70,3 +70,16 @@ def test_fmu_export_without_its_extra(without, tmp_path, capsys):
     without("pythonfmu", "pythonfmu.builder")
     assert main(["fmu", "export", "vehicle", "--out", str(tmp_path / "car.fmu")]) == 2
     assert "pip install 'fuzzyacc[fmi]'" in capsys.readouterr().err
+
+
+def test_a_tune_without_its_extra(without, tmp_path, capsys):
+    tune = tmp_path / "t.yaml"
+    tune.write_text("parameters: {floor_jerk: {min: 2, max: 3}}\n"
+                    "train: {scenarios: [paper-fc-cutin]}\n"
+                    "objectives: {rms_jerk: 1}\n")  # fmt: skip
+    without("cma")
+    assert main(["tune", str(tune), "--out", str(tmp_path / "out")]) == 2
+    assert "needs cma, which is not installed: pip install 'fuzzyacc[tune]'" in (
+        capsys.readouterr().err
+    )
+    assert not (tmp_path / "out").exists()

@@ -31,6 +31,14 @@ SHORTER = {
     "fuzzyacc platoon platoon7": ("platoon7", "platoon7 --no-frequency"),
     "fuzzyacc vehicle --out out": ("--out out", "--out out --no-tracking"),
     "fuzzyacc suite paper --report out/paper.html": ("suite paper", "suite paper-fc-cutin"),
+    "fuzzyacc tune examples/tune-fuzzy-pid.yaml --out out/tune-fuzzy-pid": (
+        "examples/tune-fuzzy-pid.yaml",
+        "examples/tune-quick.yaml",
+    ),
+    "fuzzyacc tune examples/tune-pid.yaml --out out/tune-pid": (
+        "examples/tune-pid.yaml",
+        "examples/tune-quick.yaml",
+    ),
 }
 
 

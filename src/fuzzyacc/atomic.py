@@ -47,3 +47,9 @@ def write_text(path, text: str) -> None:
     """Write ``text`` (UTF-8) to ``path``, whole or not at all."""
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
+
+
+def write_parquet(frame, path) -> None:
+    """Write a pandas DataFrame to ``path`` as Parquet, whole or not at all."""
+    with atomic_path(path) as tmp:
+        frame.to_parquet(tmp, index=False)

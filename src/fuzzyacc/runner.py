@@ -16,7 +16,7 @@ import json
 import shutil
 from pathlib import Path
 
-from .atomic import atomic_path, write_text
+from .atomic import write_parquet, write_text
 from .errors import FuzzyaccError, require
 from .metrics.sweep import check_metrics, run_batch
 
@@ -34,11 +34,6 @@ def fingerprint(sweep) -> str:
 
 def plan(n: int, batch: int) -> list[list[int]]:
     return [list(range(lo, min(lo + batch, n))) for lo in range(0, n, batch)]
-
-
-def _write_parquet(frame, path: Path) -> None:
-    with atomic_path(path) as tmp:
-        frame.to_parquet(tmp, index=False)
 
 
 def _parts_dir(out: Path) -> Path:
@@ -83,7 +78,7 @@ def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
 
     def store(k, rows):
         nonlocal finished
-        _write_parquet(pd.DataFrame(rows), parts / f"part-{k:06d}.parquet")
+        write_parquet(pd.DataFrame(rows), parts / f"part-{k:06d}.parquet")
         finished += len(batches[k])
         if progress is not None:
             progress(finished, total)
@@ -102,7 +97,7 @@ def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
             store(futures[future], future.result())
     frames = [pd.read_parquet(parts / f"part-{k:06d}.parquet") for k in range(len(batches))]
     table = pd.concat(frames, ignore_index=True).sort_values("sample", ignore_index=True)
-    _write_parquet(table, out)
+    write_parquet(table, out)
     return table
 
 

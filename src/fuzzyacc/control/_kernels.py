@@ -524,6 +524,13 @@ def saturate_batch(a, prev, v, G, out):
 
 
 @_fn
+def jerk_limit_batch(v, jlo, jhi, vlo, vhi, out):
+    """The jerk limit (m/s³) at each speed of ``v`` (m/s): :func:`jerk_step` over 1 s."""
+    for k in range(v.shape[0]):
+        out[k] = jerk_step(v[k], 1.0, jlo, jhi, vlo, vhi)
+
+
+@_fn
 def universe_batch(Kc, c, x1, x2, out):
     for b in range(x1.shape[0]):
         out[b, 0] = _to_universe(Kc, c, 0, x1[b])

@@ -125,6 +125,37 @@ class ACC:
 _NO_TABLE = np.zeros((2, 2, 3))
 
 
+def loop_arrays(accs) -> tuple:
+    """The compiled closed loop's controller arrays for ACCs over consecutive rows, each
+    a group of its own (its settings, gains, engines' values): the states and per-row
+    parameters joined, the settings, gains, plan values and gain tables stacked on a
+    leading group axis, then each row's group. The ACCs' engines must share their
+    structure (the same rules and membership-function kinds: one layout), as the
+    candidates of one tuning do; their values may differ."""
+    accs = list(accs)
+    first = accs[0]
+    fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table, fc_table = first.plans
+    for acc in accs[1:]:
+        f, i, b, m1, c1, m2, c2, t1, t2 = acc.plans
+        same = (f.shape == fb.shape and np.array_equal(i, ib) and np.array_equal(b, bb)
+                and np.array_equal(m1, cc_meta) and np.array_equal(m2, fc_meta)
+                and (c1, c2) == (cc_cmax, fc_cmax) and t1.shape == cc_table.shape
+                and t2.shape == fc_table.shape)  # fmt: skip
+        if not same:
+            raise ValueError("controllers of one batch must share their engines' structure "
+                             "and gain-table size")  # fmt: skip
+    sizes = [acc.A.shape[0] for acc in accs]
+    group = np.repeat(np.arange(len(accs), dtype=np.int64), sizes)
+    if len(accs) == 1:  # the ACC's own state: it is where the run leaves it
+        A, R = first.A, first.R
+    else:
+        A, R = (np.concatenate([getattr(a, k) for a in accs]) for k in ("A", "R"))
+    stack = [np.stack([getattr(a, k) for a in accs]) for k in ("G", "Kc")]
+    tables = [np.stack([a.plans[k] for a in accs]) for k in (7, 8)]
+    planned = np.stack([a.plans[0] for a in accs])
+    return (A, R, *stack, planned, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, *tables, group)
+
+
 def _row(x, b: int) -> np.ndarray:
     """``x`` as a contiguous float array (b,), broadcast if need be; an array that
     already is one passes as it is (a loop stepping the ACC pays no copy)."""

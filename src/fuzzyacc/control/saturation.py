@@ -31,8 +31,10 @@ class SaturationProfile:
     def jerk_limit(self, speed) -> np.ndarray:
         """Jerk limit (m/s³) at ``speed`` (m/s): linear between the two speeds."""
         v = np.asarray(speed, dtype=float)
-        args = (self.jerk_low_speed, self.jerk_high_speed, self.speed_low, self.speed_high)
-        out = np.array([K.jerk_step(x, 1.0, *args) for x in v.ravel()])
+        flat = np.ascontiguousarray(v.ravel())
+        out = np.empty(flat.size)
+        K.jerk_limit_batch(flat, self.jerk_low_speed, self.jerk_high_speed, self.speed_low,
+                           self.speed_high, out)  # fmt: skip
         return out.reshape(v.shape) if v.ndim else out[0]
 
     def settings(self, g: np.ndarray) -> None:

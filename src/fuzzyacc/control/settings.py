@@ -10,6 +10,7 @@ controller's ``engine`` is a built-in engine's name or an engine file (``.yaml``
 
 from __future__ import annotations
 
+import copy
 import math
 from functools import cache
 from importlib import resources
@@ -120,14 +121,14 @@ class ACCSettings(_Strict):
 
     def engine(self, which: str):
         """The fuzzy engine of ``cruise`` or ``following``."""
-        from ..fuzzy.io import builtin_engine, load_engine
+        from ..fuzzy.io import load_engine
 
         spec = getattr(self, which).engine
         path = self.engine_path(which)
         if path is not None:
             engine = load_engine(path)
         else:
-            engine = _builtin(spec) if self.source == _SHIPPED else builtin_engine(spec)
+            engine = _builtin(spec)
         if engine.plan is None or len(engine.inputs) != 2 or len(engine.outputs) != 3:
             raise FormatError(
                 self.source,
@@ -146,16 +147,24 @@ def _builtin(name: str):
     return builtin_engine(name)
 
 
-def _shipped_data() -> dict:
+@cache
+def _shipped_parsed() -> dict:
     text = (resources.files("fuzzyacc") / "data" / "control" / "acc.yaml").read_text("utf-8")
     return load_yaml(text, _SHIPPED)
 
 
-def _merge(base: dict, over: dict) -> dict:
+def _shipped_data() -> dict:
+    """The shipped file's mapping, read once (a fresh copy: callers change theirs)."""
+    return copy.deepcopy(_shipped_parsed())
+
+
+def merged(base: dict, over: dict) -> dict:
+    """``over`` merged into ``base`` (nested mappings key by key; anything else
+    replaced)."""
     out = dict(base)
     for key, value in over.items():
         if isinstance(value, dict) and isinstance(base.get(key), dict):
-            out[key] = _merge(base[key], value)
+            out[key] = merged(base[key], value)
         else:
             out[key] = value
     return out
@@ -184,8 +193,8 @@ def load_settings(path=None) -> ACCSettings:
 def settings_from_mapping(data: dict, where) -> ACCSettings:
     """Settings from a mapping (whole or in part) merged over the shipped ones;
     ``where`` names it in errors and becomes the settings' ``source``."""
-    merged = _merge(_shipped_data(), data) | {"source": str(where)}
-    return validate(ACCSettings, merged, where, "settings")
+    whole = merged(_shipped_data(), data) | {"source": str(where)}
+    return validate(ACCSettings, whole, where, "settings")
 
 
 def shipped_mapping() -> dict:

@@ -17,33 +17,17 @@ A small tolerance (``TOLERANCE``, 1 %) allows for the rounding of the averages.
 
 from __future__ import annotations
 
-import numpy as np
+from . import batch as B
+from .batch import DECEL_WINDOW, TOLERANCE
+from .run import picked
 
-from .run import smoothed_acceleration
-
-DECEL_WINDOW = 2.0  # s
-TOLERANCE = 0.01
+__all__ = ["DECEL_WINDOW", "TOLERANCE", "comfort_metrics"]
+KEYS = ("min_decel_2s", "max_jerk_over_limit", "iso_decel_ok", "iso_accel_ok", "iso_jerk_ok")
 
 
 def comfort_metrics(frame, profile) -> dict:
     """The checks of the module doc for one run (columns ``t, speed, a_des``)."""
-    t = frame["t"].to_numpy(dtype=float)
-    v = frame["speed"].to_numpy(dtype=float)
-    a = smoothed_acceleration(t, v)
-    a2 = smoothed_acceleration(t, v, DECEL_WINDOW)
-    command = frame["a_des"].to_numpy(dtype=float)
-    jerk = np.abs(np.diff(command)) / np.diff(t) if t.size > 1 else np.zeros(0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        over = np.nan_to_num(jerk / profile.jerk_limit(v[1:]), nan=0.0, posinf=0.0)
-    over = over if over.size else np.zeros(1)
-    decel_ok = a2.min() >= profile.a_min * (1 + TOLERANCE)
-    accel_ok = a.max() <= profile.a_max * (1 + TOLERANCE)
-    jerk_ok = over.max() <= 1 + TOLERANCE
-    return {
-        "min_decel_2s": float(a2.min()),
-        "max_jerk_over_limit": float(over.max()),
-        "iso_decel_ok": bool(decel_ok),
-        "iso_accel_ok": bool(accel_ok),
-        "iso_jerk_ok": bool(jerk_ok),
-        "iso_ok": bool(decel_ok and accel_ok and jerk_ok),
-    }
+    got, _ = B.of_frame(frame, iso=profile)
+    out = picked(got, KEYS)
+    out["iso_ok"] = out["iso_decel_ok"] and out["iso_accel_ok"] and out["iso_jerk_ok"]
+    return out

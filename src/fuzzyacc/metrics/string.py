@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .run import MOVING
+from .batch import MOVING
 
 SWEEP_SPEED = 20.0  # m/s: the lead's mean speed in the frequency test
 SWEEP_AMPLITUDE = 1.0  # m/s

@@ -59,13 +59,13 @@ def score(frame, scenario, profiles, default_profile: str) -> dict:
     return out
 
 
-def _batches(durations):
-    """Index lists of batches over ``durations`` (sorted): at most ``BATCH`` each, and a
+def by_length(durations, most: float = BATCH):
+    """Index lists of batches over ``durations`` (sorted): at most ``most`` each, and a
     new one where a duration is over ``LONGER`` times its batch's first, so that no
     scenario runs long past its end beside a longer one."""
     out: list[list[int]] = []
     for k, d in enumerate(durations):
-        if not out or len(out[-1]) == BATCH or d > LONGER * durations[out[-1][0]]:
+        if not out or len(out[-1]) == most or d > LONGER * durations[out[-1][0]]:
             out.append([])
         out[-1].append(k)
     return out
@@ -86,7 +86,7 @@ def run_suite(scenarios, profile: str = DEFAULT_PROFILE, controller: str = "fuzz
     # batches of like length: a batch runs as long as its longest scenario
     order = sorted(range(len(scenarios)), key=lambda i: scenarios[i].duration)
     frames, rows = {}, {}
-    for rows_of_batch in _batches([scenarios[i].duration for i in order]):
+    for rows_of_batch in by_length([scenarios[i].duration for i in order]):
         picked = [order[k] for k in rows_of_batch]
         batch = [scenarios[i] for i in picked]
         runs = simulate(batch, profile=profile, controller=controller, settings=settings,

@@ -66,12 +66,8 @@ def rms_errors(frame, set_speed: float) -> dict:
     """``rms_spacing_error_m``: RMS of gap - safe distance while a vehicle is in lane;
     ``rms_speed_error_kmh``: RMS of speed - set speed while none is (cruise). None where
     the run has no such time."""
-    gap = frame["gap"].to_numpy(dtype=float)
-    seen = np.isfinite(gap)
-    spacing = gap[seen] - frame["d_safe"].to_numpy(dtype=float)[seen]
-    speed = ms_to_kmh(frame["speed"].to_numpy(dtype=float)[~seen] - set_speed)
+    from . import batch as B
+    from .run import picked
 
-    def rms(x):
-        return float(np.sqrt(np.mean(np.square(x)))) if x.size else None
-
-    return {"rms_spacing_error_m": rms(spacing), "rms_speed_error_kmh": rms(speed)}
+    got, _ = B.of_frame(frame, set_speed)
+    return picked(got, ("rms_spacing_error_m", "rms_speed_error_kmh"))

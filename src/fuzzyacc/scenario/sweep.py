@@ -97,7 +97,7 @@ class Sweep:
         for p, value in self.values(i).items():
             kind, path = p.split(".", 1)
             target = {"scenario": scenario, "vehicle": vehicle, "controller": settings}[kind]
-            _put(target, path, value, self.where, p)
+            put(target, path, value, self.where, f"parameters.{p}", kind)
         scenario["run"] = {**scenario.get("run", {}), "seed": sample_seed(self.spec.seed, i)}
         scenario["name"] = f"{self.base_name}#{i}"
         return scenario, vehicle, settings
@@ -217,17 +217,25 @@ def _vehicle_data(spec, folder: Path | None, where) -> dict:
     return load_yaml(res.read_text(encoding="utf-8"), f"fuzzyacc:data/vehicles/{name}.yaml")
 
 
-def _put(target: dict, path: str, value: float, where, name: str) -> None:
-    """Set ``value`` at ``path`` (``a.b[0].c``) in ``target``. A missing field of a
-    mapping is made (the file's own checks then name a field that does not exist); a
-    list item must exist."""
+def steps_of(path: str, where, name: str) -> list:
+    """The steps of a field path ``a.b[0].c``: keys and list indices."""
     steps: list = []
     for part in path.split("."):
         m = _STEP.fullmatch(part)
         if m is None:
-            raise FormatError(where, None, f"parameters.{name}: not a field path")
+            raise FormatError(where, None, f"{name}: not a field path")
         steps.append(m.group(1))
         steps += [int(k) for k in re.findall(r"\[(\d+)\]", m.group(2))]
+    return steps
+
+
+def put(target: dict, path: str, value: float, where, name: str, what: str) -> None:
+    """Set ``value`` at ``path`` (``a.b[0].c``) in ``target``; ``name`` is the path as
+    the file gives it (``parameters.controller.x``), ``what`` the mapping's kind (in
+    errors). A missing field of a mapping is
+    made (the file's own checks then name a field that does not exist); a list item
+    must exist."""
+    steps = steps_of(path, where, name)
     node = target
     for k, step in enumerate(steps):
         if isinstance(step, int):
@@ -237,8 +245,7 @@ def _put(target: dict, path: str, value: float, where, name: str) -> None:
             if ok and step not in node and k < len(steps) - 1:
                 node[step] = [] if isinstance(steps[k + 1], int) else {}
         if not ok:
-            kind = name.split(".", 1)[0]
-            raise FormatError(where, None, f"parameters.{name}: no field {path!r} in the {kind}")
+            raise FormatError(where, None, f"{name}: no field {path!r} in the {what}")
         if k == len(steps) - 1:
             node[step] = value
         else:

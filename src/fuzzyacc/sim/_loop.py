@@ -186,13 +186,22 @@ def loop_scratch(bounds, first, nbuf):
     return (*C.scratch(rows), np.zeros(rows), *per_chunk, knot, offset, appeared, buf_r, buf_v)
 
 
-def _chunk(ch, S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
-           cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd,
-           road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every, bounds,
-           work, rec):  # fmt: skip
-    """The whole run of chunk ``ch``: rows ``bounds[ch]:bounds[ch + 1]``."""
+def _chunk(ch, S, I, Q, O, Cl, A, R, Gs, Kcs, fbs, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
+           cc_tables, fc_tables, group, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
+           ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
+           bounds, work, rec):  # fmt: skip
+    """The whole run of chunk ``ch``: rows ``bounds[ch]:bounds[ch + 1]``, all of one
+    controller group: ``group`` tells per row which controller's settings, gains, plan
+    values and gain tables it runs (the first axis of ``Gs, Kcs, fbs`` and the tables;
+    the layouts ``ib, bb`` and the metas are shared)."""
     lo = bounds[ch]
     hi = bounds[ch + 1]
+    g = group[lo]
+    G = Gs[g]
+    Kc = Kcs[g]
+    fb = fbs[g]
+    cc_table = cc_tables[g]
+    fc_table = fc_tables[g]
     vlo = first[lo]
     vhi = first[hi]
     xcc = work[0][lo:hi]  # in the order of loop_scratch
@@ -239,16 +248,16 @@ chunk = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False,
 
 
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
-                 cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead,
-                 Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
-                 bounds, work, rec):  # fmt: skip
+                 cc_table, fc_table, group, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
+                 ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast,
+                 every, bounds, work, rec):  # fmt: skip
     for ch in nb.prange(bounds.shape[0] - 1):
         # the index as the caller's type: numba makes a prange's index unsigned in the
         # threads' kernel, and a second type would compile the chunk twice
         chunk(np.int64(ch), S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta,
-              fc_cmax, cc_table, fc_table, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
-              ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast,
-              every, bounds, work, rec)  # fmt: skip
+              fc_cmax, cc_table, fc_table, group, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out,
+              first, ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps,
+              coast, every, bounds, work, rec)  # fmt: skip
 
 
 # the chunks on the threads (one fork for the whole run, not one per step)

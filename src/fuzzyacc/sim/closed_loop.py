@@ -21,6 +21,7 @@ from functools import cache
 import numba
 import numpy as np
 
+from ..control.acc import loop_arrays
 from ..control.registry import controller_spec, make_controller
 from ..control.safe_distance import SafeDistance
 from ..control.settings import DEFAULT_PROFILE
@@ -104,22 +105,44 @@ def _ahead(b: int, ahead) -> np.ndarray:
     return ahead
 
 
-def chunk_bounds(ahead: np.ndarray, nchunks: int) -> np.ndarray:
+def chunk_bounds(ahead: np.ndarray, nchunks: int, cuts=()) -> np.ndarray:
     """Row bounds of about ``nchunks`` even chunks that never split a platoon (a chunk
-    starts only at a row whose vehicle ahead is a scenario's lead)."""
+    starts only at a row whose vehicle ahead is a scenario's lead), cut also at the
+    rows ``cuts`` (where a controller group starts)."""
     b = ahead.size
     starts = np.nonzero(ahead < 0)[0]
     if starts.size == 0 or starts[0] != 0:
         raise ValueError("ahead: the first row must follow its scenario's lead")
+    if np.any(ahead[np.asarray(cuts, dtype=np.int64)] >= 0):
+        raise ValueError("settings: a platoon's cars must share one controller group")
     targets = np.linspace(0, b, nchunks + 1)[1:-1]
-    cuts = starts[np.minimum(np.searchsorted(starts, targets), starts.size - 1)]
-    return np.unique(np.concatenate([[0], cuts, [b]])).astype(np.int64)
+    even = starts[np.minimum(np.searchsorted(starts, targets), starts.size - 1)]
+    return np.unique(np.concatenate([[0], even, cuts, [b]])).astype(np.int64)
+
+
+def settings_groups(settings, b: int) -> list[tuple]:
+    """``(lo, hi, settings)`` of each run of rows with the same settings: ``settings``
+    is one for the batch (an ACCSettings or None: the shipped ones) or a sequence, one
+    per row."""
+    if settings is None or not isinstance(settings, list | tuple):
+        return [(0, b, settings)]
+    if len(settings) != b:
+        raise ValueError(f"settings: one per scenario ({b}), got {len(settings)}")
+    out = []
+    for i, own in enumerate(settings):
+        if out and out[-1][2] is own:
+            out[-1] = (out[-1][0], i + 1, own)
+        else:
+            out.append((i, i + 1, own))
+    return out
 
 
 class Batch:
     """Everything a run of a batch needs, built once: the car and its states, the
     controller named ``controller`` (:mod:`fuzzyacc.control.registry`; None: none, the
-    caller steps its own), the vehicles, radar and road arrays, the record. The ACC's
+    caller steps its own; one per group of rows with their own settings), the vehicles,
+    radar and road arrays, the record. :meth:`restart` and :meth:`control` make it
+    ready to run again with other settings (a tuner's next generation). The ACC's
     safe distance under each scenario's policy places a ``safe`` start, whatever the
     controller. :func:`run_arrays` runs a compiled controller's batch in one compiled
     call; :mod:`.stepped` steps it from Python around any controller."""
@@ -137,18 +160,40 @@ class Batch:
         self.control_dt, self.every = control_dt, every
         self.n = n = round(max(s.duration for s in scenarios) / control_dt)
         self.state = car.cruising_state(b, [s.speed0 for s in scenarios], dt=dt)
-        policies = [s.policy for s in scenarios]
-        self.controller = None
-        if controller is not None:
-            self.controller = make_controller(controller, self.set_speeds, control_dt, profile,
-                                              policies, self.time_gaps, settings)  # fmt: skip
-        start = SafeDistance.of(policies, settings, self.time_gaps)
-        self.lead = lead_of(scenarios, start(self.state.speed))
+        self._start_state = self.state.copy()
         self.rec = np.full((b, (n + every - 1) // every, N_CH), np.nan)
         self.ahead = _ahead(b, ahead)
         self.rd, self.nbuf = _radar(scenarios, control_dt)
         self.first = _first(scenarios)
         self.road = _road(scenarios)
+        self.control(controller, profile, settings)
+
+    def control(self, controller, profile, settings) -> None:
+        """Make the controller ``controller`` (None: none) with ``settings`` (one, or
+        one per row: :func:`settings_groups`), and place the vehicles whose start is the
+        ``safe`` distance by its policies."""
+        b = len(self.scenarios)
+        policies = [s.policy for s in self.scenarios]
+        self.groups = settings_groups(settings, b)
+        self.controllers = []
+        start = np.empty(b)
+        vset, gaps = self.set_speeds, self.time_gaps
+        for lo, hi, own in self.groups:
+            rows = slice(lo, hi)
+            if controller is not None:
+                self.controllers.append(make_controller(
+                    controller, vset[rows], self.control_dt, profile, policies[rows], gaps[rows],
+                    own))  # fmt: skip
+            start[rows] = SafeDistance.of(policies[rows], own, gaps[rows])(self.state.speed[rows])
+        # one settings for the batch: its controller (the stepped loop steps it)
+        self.controller = self.controllers[0] if len(self.controllers) == 1 else None
+        self.lead = lead_of(self.scenarios, start)
+
+    def restart(self) -> None:
+        """Put the cars back where the batch started (to run it again)."""
+        now, then = self.state, self._start_state
+        for field in ("S", "I", "Q", "O", "C"):
+            np.copyto(getattr(now, field), getattr(then, field))
 
     @property
     def set_speeds(self) -> np.ndarray:
@@ -181,24 +226,34 @@ def run_arrays(
     ``ahead``: per row, -1 where the vehicle ahead is the scenario's lead (the default),
     or ``i - 1`` where row ``i`` follows row ``i - 1``'s car (a platoon: then the
     scenario's ``lead_gap0`` is the gap to that car at the start, and its lead profile
-    is not used)."""
+    is not used).
+
+    ``settings``: the ACC's settings for the batch, or a list of them, one per row (rows
+    that share the same object are one controller group: the candidates of a tuning
+    run side by side in one call; their engines must share one structure)."""
     if not controller_spec(controller).compiled:
         raise ValueError(f"{controller} has no compiled step: simulate() steps it from Python")
     bt = Batch(scenarios, control_dt, profile, controller, car, every, settings, ahead)
+    return run_compiled(bt)
+
+
+def run_compiled(bt: Batch):
+    """Run ``bt`` with its controllers in the compiled loop from its cars' state;
+    returns ``(t, rec)`` as :func:`run_arrays` does (``rec`` is ``bt.rec``)."""
     b = bt.rec.shape[0]
     # a small batch in one chunk (one thread), a large one in chunks over all threads
     nchunks = min(b, 8 * numba.get_num_threads()) if b >= PARALLEL_FROM else 1
-    bounds = chunk_bounds(bt.ahead, nchunks)
-    s, acc, lead, car = bt.state, bt.controller, bt.lead, bt.car
+    bounds = chunk_bounds(bt.ahead, nchunks, [lo for lo, _, _ in bt.groups[1:]])
+    s, lead, car = bt.state, bt.lead, bt.car
     # the threads take the chunks one at a time rather than half each: on a shared
     # machine one core may run slower, and the other then takes more (measured: 3 % faster
     # on average over six interleaved pairs of runs; the chunks are independent, so the
     # results are the same to the bit)
     with numba.parallel_chunksize(1):
-        closed_loop(s.S, s.I, s.Q, s.O, s.C, *acc.arrays,
+        closed_loop(s.S, s.I, s.Q, s.O, s.C, *loop_arrays(bt.controllers),
                     lead.times, lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out,
-                    bt.first, bt.ahead, bt.rd, *bt.road, bt.n, control_dt, bt.sub, bt.dt,
-                    car._pv(bt.dt), car.lv, car.maps, car.coast, every, bounds,
+                    bt.first, bt.ahead, bt.rd, *bt.road, bt.n, bt.control_dt, bt.sub, bt.dt,
+                    car._pv(bt.dt), car.lv, car.maps, car.coast, bt.every, bounds,
                     loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
     return bt.t(), bt.rec
 
@@ -266,7 +321,7 @@ def simulate(
     spent = steps = 0.0
     for (vehicle, prof, dt, plant_fmu), rows in groups.items():
         batch = [scenarios[i] for i in rows]
-        the_car = car if vehicle is None else _car(vehicle)
+        the_car = car if vehicle is None else car_of(vehicle)
         extra = {}
         if plant_fmu is not None:  # one at a time: an FMU runs once at a time
             from .fmu_plant import run_fmu_plant
@@ -307,6 +362,12 @@ def run_frame(s, t, rec, extra=None):
     frame["gear"] = frame["gear"].astype(int)
     frame["lead_id"] = frame["lead_id"].astype(int)
     return frame
+
+
+def car_of(spec: str | None) -> Vehicle:
+    """The car of a scenario's ``vehicle`` (a file or built-in name; None: the built-in
+    car), built once per name."""
+    return _default_car() if spec is None else _car(spec)
 
 
 @cache

@@ -42,6 +42,8 @@ def run_stepped(
     named = isinstance(controller, str)
     bt = Batch(scenarios, control_dt, profile, controller if named else None, car, every,
                settings, ahead)  # fmt: skip
+    if named and bt.controller is None:
+        raise ValueError("settings: the stepped loop takes one settings for the batch")
     controller = bt.controller if named else controller
     b = bt.rec.shape[0]
     sensing = Sensing(bt)

@@ -1,0 +1,145 @@
+"""Candidates times scenarios, run side by side in the compiled loop and scored.
+
+The scenarios are read once and cut into batches that share the car, saturation profile
+and control step, and whose longest run is at most twice the shortest (a batch runs as
+long as its longest). A generation's candidates all run in each batch at once, each
+over every scenario of it, one controller group per candidate (their settings, gains
+and engines' values per group: :func:`fuzzyacc.sim.closed_loop.run_arrays`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..control.saturation import load_profiles
+from ..control.settings import shipped_settings
+from ..errors import FormatError
+from ..metrics.suite import by_length
+from ..scenario.library import resolve
+from ..scenario.sweep import load_sweep
+from ..sim.closed_loop import Batch, car_of, run_compiled
+from .score import VIOLATION, score
+
+
+def scenario_set(spec, folder: Path, where, label: str) -> list:
+    """The scenarios a tune file's set names: its named ones (paths relative to the
+    file), then each random set's draws, without those longer than ``longest_s``;
+    names made unique."""
+    out = []
+    for name in spec.scenarios:
+        local = folder / name
+        out += [s for s, _ in resolve(str(local) if local.exists() else name)]
+    for k, r in enumerate(spec.random):
+        sweep = load_sweep(folder / r.sweep)
+        varied = [p for p in sweep.parameters if not p.startswith("scenario.")]
+        if varied:
+            raise FormatError(where, None, f"{label}.random[{k}].sweep: a tune's scenarios "
+                              f"vary only scenario fields, not {varied[0]}")  # fmt: skip
+        sweep.spec = sweep.spec.model_copy(update={"samples": r.samples, "seed": r.seed,
+                                                   "mode": "random"})  # fmt: skip
+        sweep.table = type(sweep)(sweep.spec, sweep.where, sweep.base_folder).table
+        out += [dataclasses.replace(sweep.scenario(i), name=f"{sweep.base_name}#{r.seed}.{i}")
+                for i in range(r.samples)]  # fmt: skip
+    if spec.longest_s is not None:
+        out = [s for s in out if s.duration <= spec.longest_s]
+    if not out:
+        raise FormatError(where, None, f"{label}: no scenario left (longest_s?)")
+    seen: dict[str, int] = {}
+    for i, s in enumerate(out):
+        if s.plant_fmu is not None:
+            raise FormatError(where, None, f"{label}: {s.name} runs a plant FMU; a tune runs "
+                              "our car in the compiled loop")  # fmt: skip
+        seen[s.name] = seen.get(s.name, 0) + 1
+        if seen[s.name] > 1:
+            out[i] = dataclasses.replace(s, name=f"{s.name}~{seen[s.name]}")
+    return out
+
+
+class Evaluator:
+    """Scores candidates' settings on ``scenarios`` with ``controller``; ``profile``
+    and ``control_dt`` where a scenario names none."""
+
+    def __init__(self, scenarios, controller: str, profile: str, constraints,
+                 control_dt: float = 0.02):  # fmt: skip
+        self.scenarios = list(scenarios)
+        self.controller, self.constraints = controller, constraints
+        self.iso = load_profiles(shipped_settings())["iso15622"]  # the standard's limits
+        groups: dict[tuple, list[int]] = {}
+        for i, s in enumerate(self.scenarios):
+            key = (s.vehicle, s.profile or profile, s.control_dt or control_dt)
+            groups.setdefault(key, []).append(i)
+        self.batches = []
+        self._built: dict[tuple, Batch] = {}
+        for key, rows in groups.items():
+            rows = sorted(rows, key=lambda i: self.scenarios[i].duration)
+            for part in by_length([self.scenarios[i].duration for i in rows], math.inf):
+                self.batches.append((key, [rows[k] for k in part]))
+
+    def _batch(self, k: int, c: int) -> Batch:
+        """Batch ``k`` for ``c`` candidates: built once (the cars' start, the vehicles,
+        radar and road arrays, the record), then put back to its start for each run."""
+        bt = self._built.get((k, c))
+        if bt is None:
+            (vehicle, profile, dt), rows = self.batches[k]
+            scen = [self.scenarios[i] for i in rows] * c
+            bt = self._built[(k, c)] = Batch(scen, dt, profile, None, car_of(vehicle), 1, None,
+                                             None)  # fmt: skip
+        else:
+            bt.restart()
+        return bt
+
+    @property
+    def vehicle_seconds(self) -> float:
+        """Seconds of driving one candidate costs (every scenario's duration)."""
+        return float(sum(s.duration for s in self.scenarios))
+
+    def run(self, candidates) -> dict:
+        """Every figure of :func:`.score.score` as an array (candidates, scenarios) for
+        ``candidates`` (a list of ACCSettings)."""
+        c, m = len(candidates), len(self.scenarios)
+        out: dict[str, np.ndarray] = {}
+        for k, ((_, profile, _), rows) in enumerate(self.batches):
+            scen = [self.scenarios[i] for i in rows]
+            per_row = [own for own in candidates for _ in scen]  # candidate-major
+            bt = self._batch(k, c)
+            bt.control(self.controller, profile, per_row)
+            t, rec = run_compiled(bt)
+            n = np.array([np.count_nonzero(t < s.duration - 1e-9) for s in scen] * c)
+            limits = np.array([-load_profiles(own)[profile].a_min for own in candidates])
+            got = score(t, rec, n, scen * c, np.repeat(limits, len(scen)), self.iso,
+                        self.constraints)  # fmt: skip
+            for k, x in got.items():
+                out.setdefault(k, np.full((c, m), np.nan))[:, rows] = x.reshape(c, len(scen))
+        return out
+
+
+def score_controllers(scenarios, entries: dict, profile: str, constraints) -> object:
+    """Per scenario and entry, the figures a tune scores (:func:`.score.score`), for any
+    controller, compiled or not: ``entries`` maps a label to ``(controller, settings)``
+    (a name of the registry; ACCSettings or None). A DataFrame: ``label, scenario``, the
+    terms, the figures, the violations."""
+    import pandas as pd
+
+    from ..metrics import batch as B
+    from ..sim.closed_loop import simulate
+
+    iso = load_profiles(shipped_settings())["iso15622"]
+    rows = []
+    for label, (controller, settings) in entries.items():
+        runs = simulate(scenarios, profile=profile, controller=controller, settings=settings)
+        limits = load_profiles(settings)
+        for s in scenarios:
+            frame = runs[runs["scenario"] == s.name]
+            t = frame["t"].to_numpy(dtype=float)
+            record = B.of_columns({c: frame[c] for c in B.CHANNELS}, t.size)
+            got = score(t, record, [t.size], [s], [-limits[s.profile or profile].a_min], iso,
+                        constraints, range(len(B.CHANNELS)))  # fmt: skip
+            row = {"label": label, "scenario": s.name}
+            row.update({k: float(x[0]) for k, x in got.items()})
+            row["violations"] = sum(v for k, v in row.items() if k.startswith(VIOLATION))
+            rows.append(row)
+    return pd.DataFrame(rows)

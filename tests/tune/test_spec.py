@@ -1,0 +1,79 @@
+"""Tune files: what they hold, and every mistake one line naming the file and field."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fuzzyacc.cli import main
+from fuzzyacc.errors import FormatError
+from fuzzyacc.tune import load_tune
+
+EXAMPLES = Path(__file__).parents[2] / "examples"
+
+
+def test_the_example_reads_with_its_start_values():
+    tune = load_tune(EXAMPLES / "tune-fuzzy-pid.yaml")
+    assert tune.spec.controller == "fuzzy-pid"
+    assert tune.start["following.base_gains[0]"] == pytest.approx(0.07779)
+    assert tune.start["cruise.base_gains[0]"] == pytest.approx(0.74)
+    values = {p: tune.spec.parameters[p].max for p in tune.paths}
+    settings = tune.settings(values, "at the highest")
+    assert settings.following.base_gains[0] == tune.spec.parameters["following.base_gains[0]"].max
+    assert settings.following.base_gains[1:] != ()  # the rest of the list kept
+
+
+BAD = [
+    ("objectives: {itae_spacing: 1.0,", "objectives: {itae_spacng: 1.0,",
+     "objectives: unknown 'itae_spacng' (did you mean itae_spacing?)"),
+    ("following.base_gains[0]:", "following.base_gain[0]:", "following.base_gain[0]"),
+    ("following.base_gains[0]: {min: 0.02, max: 0.3, log: true}",
+     "following.base_gains[0]: {min: 0.3, max: 0.02}", "max must be above min"),
+    ("following.base_gains[0]: {min: 0.02, max: 0.3, log: true}",
+     "following.base_gains[0]: {min: 0.0, max: 0.3, log: true}", "a log scale needs min > 0"),
+    ("following.base_gains[0]: {min: 0.02, max: 0.3, log: true}",
+     "following.base_gains[0]: {min: 0.1, max: 0.3}", "outside [0.1, 0.3]"),
+    ("floor_jerk: {min: 1.5, max: 3.5}", "floor_jerk: {min: -1.5, max: 3.5}", "floor_jerk"),
+    ("controller: fuzzy-pid", "controller: fuzy-pid", "did you mean fuzzy-pid"),
+    ("controller: fuzzy-pid", "controller: idm", "no compiled step"),
+    ("population: 4", "populaton: 4", "populaton"),
+    ("following.base_gains[2]:", "kinematic_floor:", "not a number"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("good", "bad", "says"), BAD)
+def test_mistakes_name_the_file_and_field(small_tune, tmp_path, good, bad, says):
+    path = small_tune()
+    text = path.read_text()
+    assert good in text
+    path.write_text(text.replace(good, bad))
+    with pytest.raises(FormatError) as err:
+        from fuzzyacc.tune.study import Tuner
+
+        Tuner(load_tune(path), tmp_path / "out")  # the start value is checked here
+    message = str(err.value)
+    assert str(path) in message and says in message
+    assert "\n" not in message
+
+
+def test_the_command_says_one_line_and_writes_nothing(small_tune, tmp_path, capsys):
+    path = small_tune()
+    path.write_text(path.read_text().replace("itae_spacing", "itae_spacng"))
+    out = tmp_path / "out"
+    assert main(["tune", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "itae_spacng" in err[0] and "did you mean itae_spacing" in err[0]
+    assert not out.exists()
+
+
+def test_a_sweep_that_varies_the_controller_is_refused(small_tune, tmp_path):
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text("base: cut-in-short-slower\nsamples: 2\nparameters:\n"
+                     "  controller.floor_jerk: {min: 2, max: 3}\n")  # fmt: skip
+    path = small_tune()
+    path.write_text(path.read_text().replace(f"{EXAMPLES}/tune/cut-ins.yaml", str(sweep)))
+    from fuzzyacc.tune.study import Tuner
+
+    with pytest.raises(FormatError, match="vary only scenario fields"):
+        Tuner(load_tune(path), tmp_path / "out")
