@@ -41,9 +41,10 @@ def main(fuzzy_out: str, pid_out: str) -> None:
           "| 2 s decel beyond need (m/s²) | ITAE spacing (10³ m s²) |")
     print("|---|---|---|---|---|---|---|")
     for label, part in table.groupby("label", sort=False):
+        itae = part.itae_spacing.mean() / 1e3
         print(f"| {label} | {int(part.collision.sum())} | {part.violations.sum():.1f} | "
               f"{part.min_ttc_s.min():.2f} | {part.rms_jerk.mean():.3f} | "
-              f"{part.decel_over_need.mean():.3f} | {part.itae_spacing.mean() / 1e3:.2f} |")  # fmt: skip
+              f"{part.decel_over_need.mean():.3f} | {itae:.2f} |")  # fmt: skip
 
 if __name__ == "__main__":
     if len(sys.argv) != 3:

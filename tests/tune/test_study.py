@@ -139,3 +139,26 @@ def test_the_api_runs_a_tune_and_returns_its_study(small_tune, tmp_path):
     assert len(study.candidates) == 2 * 4
     assert study.evaluations == 8 and study.vehicle_seconds > 0
     assert {"train", "validation"} <= set(study.per_scenario)
+
+
+def test_a_platoon_scores_its_amplification_as_the_platoon_command_does(tmp_path):
+    """``string_l2`` of the start: the largest car-to-car L2 ratio of our cars behind a
+    recorded head, as ``fuzzyacc platoon`` computes it from its frame."""
+    from fuzzyacc.metrics.replay import platoon
+    from fuzzyacc.scenario.recorded import resolve_platoon
+
+    (tmp_path / "tune.yaml").write_text("""\
+parameters:
+  following.base_gains[0]: {min: 0.02, max: 1.0, log: true}
+train:
+  scenarios: [follow-80kmh-1.5s]
+  platoons: [{trace: platoon7, cars: 4}, {trace: platoon4, cars: 3}]
+objectives: {string_l2: 1.0}
+optimizer: {population: 3, generations: 1}
+""")
+    tuner = Tuner(load_tune(tmp_path / "tune.yaml"), tmp_path / "out")
+    got = tuner.evaluator.run([tuner.tune.base_settings])
+    for j, (name, cars) in enumerate([("platoon7", 4), ("platoon4", 3)]):
+        ratios = platoon(resolve_platoon(name), cars)["ours"]["l2_ratio"]
+        assert got["string_l2"][0, j] == pytest.approx(max(ratios), rel=1e-12)
+    assert got["string_l2"][0, 0] > 1.0  # the shipped settings amplify (docs/traffic.md)

@@ -21,6 +21,7 @@ from ..errors import FormatError
 from ..metrics.suite import by_length
 from ..scenario.library import resolve
 from ..scenario.sweep import load_sweep
+from ..sim._loop import CHANNELS
 from ..sim.closed_loop import Batch, car_of, run_compiled
 from .score import VIOLATION, score
 
@@ -59,13 +60,34 @@ def scenario_set(spec, folder: Path, where, label: str) -> list:
     return out
 
 
+#: what :meth:`Evaluator.run` gives per platoon (arrays (candidates, platoons))
+PLATOON_FIGURES = ("string_l2", VIOLATION + "platoon")
+
+
+def platoon_set(spec, folder: Path) -> list[tuple[str, list]]:
+    """``(name, rows)`` of each platoon a tune file's set names: its cars behind the
+    recorded head (:func:`fuzzyacc.sim.platoon.platoon_rows`), starting as the recorded
+    followers did."""
+    from ..scenario.recorded import replay_scenario, resolve_platoon
+    from ..sim.platoon import platoon_rows, trace_starts
+
+    out = []
+    for p in spec.platoons:
+        local = folder / p.trace
+        trace = resolve_platoon(str(local) if local.exists() else p.trace)
+        out.append((trace.name, platoon_rows(replay_scenario(trace), trace_starts(trace, p.cars))))
+    return out
+
+
 class Evaluator:
-    """Scores candidates' settings on ``scenarios`` with ``controller``; ``profile``
-    and ``control_dt`` where a scenario names none."""
+    """Scores candidates' settings on ``scenarios`` and ``platoons`` (:func:`platoon_set`)
+    with ``controller``; ``profile`` and ``control_dt`` where a scenario names none."""
 
     def __init__(self, scenarios, controller: str, profile: str, constraints,
-                 control_dt: float = 0.02):  # fmt: skip
+                 control_dt: float = 0.02, platoons=()):  # fmt: skip
         self.scenarios = list(scenarios)
+        self.platoons = list(platoons)
+        self.profile, self.control_dt = profile, control_dt
         self.controller, self.constraints = controller, constraints
         self.iso = load_profiles(shipped_settings())["iso15622"]  # the standard's limits
         groups: dict[tuple, list[int]] = {}
@@ -94,8 +116,58 @@ class Evaluator:
 
     @property
     def vehicle_seconds(self) -> float:
-        """Seconds of driving one candidate costs (every scenario's duration)."""
-        return float(sum(s.duration for s in self.scenarios))
+        """Seconds of driving one candidate costs (every scenario's and platoon car's
+        duration)."""
+        cars = [s for _, rows in self.platoons for s in rows]
+        return float(sum(s.duration for s in self.scenarios + cars))
+
+    def _platoon_batch(self, c: int) -> Batch:
+        """Every platoon times ``c`` candidates (candidate-major), built once."""
+        from ..sim.platoon import platoon_ahead
+
+        bt = self._built.get(("platoons", c))
+        if bt is None:
+            rows = [s for _ in range(c) for _, cars in self.platoons for s in cars]
+            sizes = [len(cars) for _ in range(c) for _, cars in self.platoons]
+            bt = self._built[("platoons", c)] = Batch(rows, self.control_dt, self.profile,
+                                                      None, None, 1, None,
+                                                      platoon_ahead(sizes))  # fmt: skip
+        else:
+            bt.restart()
+        return bt
+
+    def _run_platoons(self, candidates, out: dict) -> None:
+        """``string_l2`` (candidates, platoons): each platoon's largest car-to-car L2
+        ratio (:func:`fuzzyacc.metrics.string.string_metrics`), and its cars' violations
+        summed (``violation_platoon``)."""
+        from ..metrics.string import string_metrics
+
+        c, p = len(candidates), len(self.platoons)
+        per = sum(len(cars) for _, cars in self.platoons)
+        bt = self._platoon_batch(c)
+        bt.control(self.controller, self.profile,
+                   [own for own in candidates for _ in range(per)])  # fmt: skip
+        t, rec = run_compiled(bt)
+        limits = np.repeat([-load_profiles(own)[self.profile].a_min for own in candidates], per)
+        n = np.array([np.count_nonzero(t < s.duration - 1e-9) for s in bt.scenarios])
+        got = score(t, rec, n, bt.scenarios, limits, self.iso, self.constraints)
+        bad = sum(x for k, x in got.items() if k.startswith(VIOLATION)).reshape(c, per)
+        amplification = np.full((c, p), np.nan)
+        violated = np.zeros((c, p))
+        speed, gap, lead = (CHANNELS.index(k) for k in ("speed", "gap", "lead_speed"))
+        for i in range(c):
+            row = i * per
+            for j, (_, cars) in enumerate(self.platoons):
+                k = len(cars)
+                m = n[row]
+                block = rec[row : row + k, :m]
+                speeds = np.vstack([block[0, :, lead], block[:, :, speed]])
+                ratios = string_metrics(t[:m], speeds, block[:, :, gap])["l2_ratio"]
+                amplification[i, j] = max(ratios) if ratios else np.nan
+                violated[i, j] = bad[i, row - i * per : row - i * per + k].sum()
+                row += k
+        out[PLATOON_FIGURES[0]] = np.nan_to_num(amplification, nan=0.0)
+        out[PLATOON_FIGURES[1]] = violated
 
     def run(self, candidates) -> dict:
         """Every figure of :func:`.score.score` as an array (candidates, scenarios) for
@@ -114,6 +186,8 @@ class Evaluator:
                         self.constraints)  # fmt: skip
             for k, x in got.items():
                 out.setdefault(k, np.full((c, m), np.nan))[:, rows] = x.reshape(c, len(scen))
+        if self.platoons:
+            self._run_platoons(candidates, out)
         return out
 
 

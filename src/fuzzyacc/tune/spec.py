@@ -42,6 +42,7 @@ OBJECTIVES = {
     "inverse_ttc": "1 / least time to collision (1/s; 0 if never closing)",
     "rms_spacing_error": "RMS of the gap against the safe distance (m)",
     "rms_speed_error": "RMS of the speed against the set speed (km/h)",
+    "string_l2": "a platoon's largest car-to-car L2 amplification of the spacing error",
 }
 #: what a candidate must keep, per scenario
 CONSTRAINTS = {
@@ -77,10 +78,16 @@ class RandomSet(_Strict):
     seed: Annotated[int, Field(ge=0)] = 0
 
 
+class PlatoonSet(_Strict):
+    trace: str  # a recorded platoon's bundled name or folder, or a trace file: its head
+    cars: Annotated[int, Field(ge=2, le=50)] = 4
+
+
 class ScenarioSet(_Strict):
     scenarios: list[str] = []
     longest_s: Annotated[float, Field(gt=0)] | None = None
     random: list[RandomSet] = []
+    platoons: list[PlatoonSet] = []
 
     @model_validator(mode="after")
     def _some(self):
@@ -170,6 +177,9 @@ def load_tune(path) -> Tune:
                     f"{field}: unknown {name!r}"
                     f"{did_you_mean(name, known)}; one of {', '.join(known)}",
                 )
+    if "string_l2" in spec.objectives and not spec.train.platoons:
+        raise FormatError(path, None, "objectives.string_l2: needs train.platoons (the "
+                          "platoons whose amplification it scores)")  # fmt: skip
     if spec.controller not in names():
         raise FormatError(path, None, "controller: " + unknown(spec.controller))
     if not controller_spec(spec.controller).compiled:

@@ -26,7 +26,7 @@ import numpy as np
 
 from ..atomic import write_text
 from ..errors import FuzzyaccError, require
-from .evaluate import Evaluator, scenario_set
+from .evaluate import PLATOON_FIGURES, Evaluator, platoon_set, scenario_set
 from .optimizer import CMA
 from .score import SHOWN, VIOLATION
 from .space import Space
@@ -85,11 +85,14 @@ class Tuner:
         self.train = scenario_set(self.spec.train, tune.folder, tune.where, "train")
         self.validation = (scenario_set(self.spec.validation, tune.folder, tune.where,
                                         "validation") if self.spec.validation else [])  # fmt: skip
-        self.evaluator = self._evaluator(self.train)
+        self.platoons = {name: platoon_set(part, tune.folder) if part else []
+                         for name, part in (("train", self.spec.train),
+                                            ("validation", self.spec.validation))}  # fmt: skip
+        self.evaluator = self._evaluator(self.train, self.platoons["train"])
 
-    def _evaluator(self, scenarios) -> Evaluator:
+    def _evaluator(self, scenarios, platoons) -> Evaluator:
         return Evaluator(scenarios, self.spec.controller, self.spec.profile,
-                         self.spec.constraints)  # fmt: skip
+                         self.spec.constraints, platoons=platoons)  # fmt: skip
 
     def candidate(self, u, name: str):
         return self.tune.settings(self.space.values(u), name)
@@ -185,7 +188,7 @@ class Tuner:
         best_settings = self.candidate(best_u, f"{self.tune.where}: the best candidate")
         per = {"train": self._pair(self.evaluator, best_settings, start_figures)}
         if self.validation:
-            ev = self._evaluator(self.validation)
+            ev = self._evaluator(self.validation, self.platoons["validation"])
             per["validation"] = self._pair(ev, best_settings, ev.run([self.tune.base_settings]))
         return Study(frame, best, mapping, per, stopped, time.perf_counter() - began)
 
@@ -196,20 +199,27 @@ class Tuner:
         best = ev.run([best_settings])
         rows = []
         for label, figs in (("start", start_figures), ("best", best)):
-            kept = (*self.spec.objectives, *SHOWN, *(k for k in figs if k.startswith(VIOLATION)))
+            # per scenario the figures of the scenarios; then a row per platoon
+            per = {k: x for k, x in figs.items() if k not in PLATOON_FIGURES}
+            kept = [k for k in (*self.spec.objectives, *SHOWN) if k in per]
+            kept += [k for k in per if k.startswith(VIOLATION)]
             for j, s in enumerate(ev.scenarios):
                 row = {"settings": label, "scenario": s.name}
-                row.update({k: float(figs[k][0, j]) for k in kept})
+                row.update({k: float(per[k][0, j]) for k in kept})
                 row["violations"] = float(violations({k: v[:, j:j + 1] for k, v in
-                                                      figs.items()})[0])  # fmt: skip
+                                                      per.items()})[0])  # fmt: skip
                 rows.append(row)
+            for j, (name, _) in enumerate(ev.platoons):
+                rows.append({"settings": label, "scenario": f"platoon {name}",
+                             "string_l2": float(figs[PLATOON_FIGURES[0]][0, j]),
+                             "violations": float(figs[PLATOON_FIGURES[1]][0, j])})  # fmt: skip
         return pd.DataFrame(rows)
 
 
 def _generation(u, f, figures) -> dict:
     """A generation as the checkpoint keeps it: the candidates, their objectives and,
     per candidate, each figure summed over the scenarios and the violations."""
-    sums = {f"sum:{t}": figures[t].sum(axis=1).tolist() for t in OBJECTIVES}
+    sums = {f"sum:{t}": figures[t].sum(axis=1).tolist() for t in OBJECTIVES if t in figures}
     sums["violations"] = violations(figures).tolist()
     return {"candidates": u, "objective": f, "sums": sums}
 
