@@ -56,3 +56,21 @@ def test_settings_per_row_must_match_the_batch(scenarios):
     soft, _ = _settings()
     with pytest.raises(ValueError, match="one per scenario"):
         run_arrays(scenarios, settings=[soft])
+
+
+def test_candidates_with_moved_partitions_run_as_groups(scenarios):
+    """Engines of one structure with other breakpoints: each group as alone; the
+    shipped widths give the shipped records."""
+    from fuzzyacc.control.settings import shipped_settings
+
+    ones = settings_from_mapping({"following": {"partitions": {"E2": [1.0] * 6}}}, "ones")
+    moved = settings_from_mapping({"following": {"partitions": {"E2": [2, 1, 1, 1, 1, 2],
+                                                                "Vr": [1, 2, 1, 1, 2, 1]}}},
+                                  "moved")  # fmt: skip
+    _, shipped = run_arrays(scenarios, profile="iso15622", settings=shipped_settings())
+    _, alone = run_arrays(scenarios, profile="iso15622", settings=moved)
+    b = len(scenarios)
+    _, together = run_arrays(scenarios * 2, profile="iso15622", settings=[ones] * b + [moved] * b)
+    assert np.array_equal(together[:b], shipped, equal_nan=True)
+    assert np.array_equal(together[b:], alone, equal_nan=True)
+    assert not np.array_equal(alone, shipped, equal_nan=True)

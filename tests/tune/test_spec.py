@@ -39,6 +39,9 @@ BAD = [
     ("controller: fuzzy-pid", "controller: idm", "no compiled step"),
     ("population: 4", "populaton: 4", "populaton"),
     ("following.base_gains[2]:", "kinematic_floor:", "not a number"),
+    ("following.base_gains[2]:", "following.partitions.E3[0]:",
+     "parameters.following.partitions.E3[0]: 'fc-paper' has no variable 'E3'"),
+    ("following.base_gains[2]:", "following.partitions.E2[6]:", "E2[6]: no such field"),
 ]  # fmt: skip
 
 
@@ -77,3 +80,15 @@ def test_a_sweep_that_varies_the_controller_is_refused(small_tune, tmp_path):
 
     with pytest.raises(FormatError, match="vary only scenario fields"):
         Tuner(load_tune(path), tmp_path / "out")
+
+
+def test_a_partition_starts_as_its_engine_has_it(small_tune):
+    path = small_tune()
+    path.write_text(path.read_text().replace(
+        "following.base_gains[2]: {min: 0.1, max: 1.0, log: true}",
+        "following.partitions.Vr[3]: {min: 0.3, max: 3.0, log: true}"))  # fmt: skip
+    tune = load_tune(path)
+    assert tune.start["following.partitions.Vr[3]"] == 1.0
+    settings = tune.settings({**tune.start, "following.partitions.Vr[3]": 2.0}, "moved")
+    assert settings.following.partitions["Vr"] == [1.0, 1.0, 1.0, 2.0, 1.0, 1.0]
+    assert settings.following.partitions.keys() == {"Vr"}

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import copy
 import math
-from functools import cache
+from functools import cache, lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
@@ -79,6 +79,9 @@ class Controller(_Strict):
     gain_min: Triple = (0.0, 0.0, 0.0)
     gain_max: Triple = (math.inf, math.inf, math.inf)
     command_limits: tuple[float, float] = (-math.inf, math.inf)
+    # variable of the engine -> widths between its consecutive peaks (a strong
+    # triangular partition moved: fuzzy.partition); empty: the engine as it is
+    partitions: dict[str, list[Positive]] = {}
 
 
 class Standstill(_Strict):
@@ -121,14 +124,22 @@ class ACCSettings(_Strict):
 
     def engine(self, which: str):
         """The fuzzy engine of ``cruise`` or ``following``."""
+        from ..fuzzy.errors import FuzzyError
         from ..fuzzy.io import load_engine
+        from ..fuzzy.partition import repartitioned
 
         spec = getattr(self, which).engine
+        partitions = getattr(self, which).partitions
         path = self.engine_path(which)
-        if path is not None:
-            engine = load_engine(path)
-        else:
-            engine = _builtin(spec)
+        try:
+            if path is not None:
+                engine = load_engine(path)
+                engine = repartitioned(engine, partitions) if partitions else engine
+            else:
+                key = tuple((k, tuple(v)) for k, v in sorted(partitions.items()))
+                engine = _builtin(spec) if not partitions else _builtin_repartitioned(spec, key)
+        except FuzzyError as err:
+            raise FormatError(self.source, None, f"{which}.partitions: {err}") from None
         if engine.plan is None or len(engine.inputs) != 2 or len(engine.outputs) != 3:
             raise FormatError(
                 self.source,
@@ -145,6 +156,15 @@ def _builtin(name: str):
     from ..fuzzy.io import builtin_engine
 
     return builtin_engine(name)
+
+
+@lru_cache(maxsize=512)
+def _builtin_repartitioned(name: str, partitions: tuple):
+    """A built-in engine with its partitions moved, built once per set of widths (a
+    tuner builds the same candidate's engine for each of its batches)."""
+    from ..fuzzy.partition import repartitioned
+
+    return repartitioned(_builtin(name), {k: list(v) for k, v in partitions})
 
 
 @cache

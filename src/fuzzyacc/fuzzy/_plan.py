@@ -8,7 +8,6 @@ every output is either exact-defuzzified Mamdani or Takagi-Sugeno. Otherwise
 
 from __future__ import annotations
 
-import itertools
 from typing import TYPE_CHECKING
 
 import numba
@@ -16,6 +15,7 @@ import numpy as np
 
 from . import _kernels as K
 from . import defuzz
+from .partition import strong_partition
 from .terms import Constant
 
 if TYPE_CHECKING:
@@ -114,35 +114,13 @@ def _rule_connective(rule, block):
     return _AND.get(block.conjunction, K.AND_MIN if not ops else None)
 
 
-def _partition(var) -> tuple[np.ndarray, np.ndarray] | None:
-    """``(peaks, position)`` when the variable's terms are unit triangles forming a strong
-    partition (each term's feet at its neighbours' peaks, half triangles at the two ends:
-    memberships sum to one between the outer peaks); ``position[t]`` is term t's place
-    in the ascending order of peaks. ``None`` otherwise."""
-    terms = list(var.terms.values())
-    if len(terms) < 2 or any(t.kind != "Triangle" or t.height != 1.0 for t in terms):
-        return None
-    order = sorted(range(len(terms)), key=lambda t: terms[t].params[1])
-    peaks = [terms[t].params[1] for t in order]
-    n = len(peaks)
-    if any(b <= a for a, b in itertools.pairwise(peaks)):
-        return None
-    for k, t in enumerate(order):
-        left, _, right = terms[t].params
-        if left != peaks[max(k - 1, 0)] or right != peaks[min(k + 1, n - 1)]:
-            return None
-    position = np.empty(n, dtype=np.int64)
-    position[order] = np.arange(n)
-    return np.array(peaks), position
-
-
 def _grid(engine: Engine, rules, r_conn, o_kind, o_agg, o_impl, o_method) -> dict:
     """The grid path's arrays (``g_on`` 1 when the engine qualifies, see
     :func:`._kernels._grid_rows`): every input and output a strong triangular partition,
     every rule an AND of one unhedged term of each input with unhedged consequents, and
     Mamdani outputs with min implication, max aggregation and centroid."""
-    ins = [_partition(v) for v in engine.inputs]
-    outs = [_partition(o) for o in engine.outputs]
+    ins = [strong_partition(v) for v in engine.inputs]
+    outs = [strong_partition(o) for o in engine.outputs]
     ok = (
         all(p is not None for p in ins + outs)
         and all(c in (K.AND_MIN, K.AND_PROD) for c in r_conn)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import math
+import re
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -52,6 +53,10 @@ CONSTRAINTS = {
     "time_gap": "the time gap never under min_time_gap_s (but just after a cut-in)",
     "set_speed": "the set speed never passed by more than set_speed_margin_kmh",
 }
+
+
+#: a parameter that moves a peak of an engine's strong partition
+_PARTITION = re.compile(r"(cruise|following)\.partitions\.([A-Za-z_]\w*)\[\d+\]")
 
 
 class _Strict(BaseModel):
@@ -136,8 +141,32 @@ class Tune:
                                                            self.base_path) or {}  # fmt: skip
         self.base_mapping = merged(shipped_mapping(), user)
         self.base_settings = base
+        self._partitions_from_engines()
         self.fingerprint = ""  # of the file's text (load_tune)
         self.start: dict[str, float] = {}  # each parameter's value in the base settings
+
+    def _partitions_from_engines(self) -> None:
+        """A tuned partition the base settings do not give starts as its engine has it
+        (``following.partitions.E2[0]``: the widths between the peaks of E2's terms)."""
+        from ..fuzzy.errors import FuzzyError
+        from ..fuzzy.partition import widths
+
+        for path in self.spec.parameters:
+            m = _PARTITION.fullmatch(path)
+            if m is None or m.group(2) in self.base_mapping[m.group(1)].get("partitions", {}):
+                continue
+            which, name = m.group(1), m.group(2)
+            engine = self.base_settings.engine(which)
+            var = next((v for v in (*engine.inputs, *engine.outputs) if v.name == name), None)
+            if var is None:
+                known = ", ".join(v.name for v in (*engine.inputs, *engine.outputs))
+                raise FormatError(self.where, None, f"parameters.{path}: {engine.name!r} has "
+                                  f"no variable {name!r} (it has {known})")  # fmt: skip
+            try:
+                start = widths(var)
+            except FuzzyError as err:
+                raise FormatError(self.where, None, f"parameters.{path}: {err}") from None
+            self.base_mapping[which].setdefault("partitions", {})[name] = start
 
     @property
     def paths(self) -> list[str]:
