@@ -82,13 +82,28 @@ def test_a_sweep_that_varies_the_controller_is_refused(small_tune, tmp_path):
         Tuner(load_tune(path), tmp_path / "out")
 
 
-def test_a_partition_starts_as_its_engine_has_it(small_tune):
+def _tuning(small_tune, line: str, instead: str):
+    """The small tune with one parameter's line replaced, loaded."""
     path = small_tune()
-    path.write_text(path.read_text().replace(
-        "following.base_gains[2]: {min: 0.1, max: 1.0, log: true}",
-        "following.partitions.Vr[3]: {min: 0.3, max: 3.0, log: true}"))  # fmt: skip
-    tune = load_tune(path)
+    text = path.read_text()
+    assert line in text
+    path.write_text(text.replace(line, instead))
+    return load_tune(path)
+
+
+def test_a_partition_starts_as_its_engine_has_it(small_tune):
+    tune = _tuning(small_tune, "following.base_gains[2]: {min: 0.1, max: 1.0, log: true}",
+                   "following.partitions.Vr[3]: {min: 0.3, max: 3.0, log: true}")  # fmt: skip
     assert tune.start["following.partitions.Vr[3]"] == 1.0
     settings = tune.settings({**tune.start, "following.partitions.Vr[3]": 2.0}, "moved")
     assert settings.following.partitions["Vr"] == [1.0, 1.0, 1.0, 2.0, 1.0, 1.0]
     assert settings.following.partitions.keys() == {"Vr"}
+
+
+def test_a_policy_of_a_hyphenated_name_is_a_parameter(small_tune):
+    path = "safe_distance.constant-time-gap.time_gap"
+    tune = _tuning(small_tune, "floor_jerk: {min: 1.5, max: 3.5}",
+                   f"{path}: {{min: 1.2, max: 2.0}}")  # fmt: skip
+    assert tune.start[path] == 1.5
+    values = {**tune.start, path: 1.8}
+    assert tune.settings(values, "x").safe_distance["constant-time-gap"].time_gap == 1.8

@@ -35,7 +35,7 @@ from ..validate import load_yaml, validate
 from .files import builtin_files, parse_scenario
 
 KINDS = ("scenario", "vehicle", "controller")
-_STEP = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)")
+_STEP = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)((?:\[\d+\])*)")
 
 
 class _Strict(BaseModel):
