@@ -12,6 +12,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -162,3 +163,20 @@ optimizer: {population: 3, generations: 1}
         ratios = platoon(resolve_platoon(name), cars)["ours"]["l2_ratio"]
         assert got["string_l2"][0, j] == pytest.approx(max(ratios), rel=1e-12)
     assert got["string_l2"][0, 0] > 1.0  # the shipped settings amplify (docs/traffic.md)
+
+
+def test_candidates_that_break_a_rule_between_fields_score_as_invalid(tmp_path):
+    """Each value within its range, a pair of them not valid settings (speed_high
+    under speed_low): that candidate runs with the start's settings, marked invalid."""
+    (tmp_path / "tune.yaml").write_text("""\
+parameters:
+  saturation.iso15622.speed_low: {min: 1.0, max: 21.0}
+  saturation.iso15622.speed_high: {min: 10.0, max: 22.0}
+train: {scenarios: [cut-in-short-slower]}
+objectives: {rms_jerk: 1.0}
+""")
+    tuner = Tuner(load_tune(tmp_path / "tune.yaml"), tmp_path / "out")
+    settings, invalid = tuner._candidates(np.array([[0.9, 0.1], [0.1, 0.9]]), 0)
+    assert invalid == [0]
+    assert settings[0] is tuner.tune.base_settings
+    assert settings[1].saturation["iso15622"].speed_low == pytest.approx(3.0)

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from ..atomic import write_text
-from ..errors import FuzzyaccError, require
+from ..errors import FormatError, FuzzyaccError, require
 from .evaluate import PLATOON_FIGURES, Evaluator, platoon_set, scenario_set
 from .optimizer import CMA
 from .score import SHOWN, VIOLATION
@@ -33,6 +33,7 @@ from .space import Space
 from .spec import OBJECTIVES
 
 FORMAT = 1  # of checkpoint.json
+INVALID = 1e12  # the objective of a candidate whose values are not valid settings
 
 
 class TuneError(FuzzyaccError):
@@ -97,6 +98,21 @@ class Tuner:
     def candidate(self, u, name: str):
         return self.tune.settings(self.space.values(u), name)
 
+    def _candidates(self, u, g: int) -> tuple[list, list[int]]:
+        """The settings of generation ``g``'s candidates ``u``, and which are not valid
+        settings (values that each lie in range may still break a rule between fields,
+        a speed_high under a speed_low): those run with the start's settings and score
+        :data:`INVALID`."""
+        settings, invalid = [], []
+        for k, x in enumerate(u):
+            try:
+                settings.append(self.candidate(x, f"{self.tune.where}: generation {g}, "
+                                                  f"candidate {k}"))  # fmt: skip
+            except FormatError:
+                settings.append(self.tune.base_settings)
+                invalid.append(k)
+        return settings, invalid
+
     def run(self, resume: bool = False) -> Study:
         opt = self.spec.optimizer
         began = time.perf_counter()
@@ -118,10 +134,10 @@ class Tuner:
                 break
             u = cma.ask()
             g = len(history)
-            settings = [self.candidate(x, f"{self.tune.where}: generation {g}, candidate {k}")
-                        for k, x in enumerate(u)]  # fmt: skip
+            settings, invalid = self._candidates(u, g)
             figures = self.evaluator.run(settings)
             f = objective(figures, start, weights, self.spec.constraints.penalty)
+            f[invalid] = INVALID
             cma.tell(f)
             history.append(_generation(u, f, figures))
             self._save(history)
