@@ -20,7 +20,7 @@ from ..control.settings import shipped_settings
 from ..errors import FormatError
 from ..metrics.suite import by_length
 from ..scenario.library import resolve
-from ..scenario.sweep import load_sweep
+from ..scenario.sweep import load_sweep, samples
 from ..sim._loop import CHANNELS
 from ..sim.closed_loop import Batch, car_of, run_compiled
 from .score import VIOLATION, score
@@ -42,7 +42,7 @@ def scenario_set(spec, folder: Path, where, label: str) -> list:
                               f"vary only scenario fields, not {varied[0]}")  # fmt: skip
         sweep.spec = sweep.spec.model_copy(update={"samples": r.samples, "seed": r.seed,
                                                    "mode": "random"})  # fmt: skip
-        sweep.table = type(sweep)(sweep.spec, sweep.where, sweep.base_folder).table
+        sweep.table = samples(sweep.spec, sweep.where)
         out += [dataclasses.replace(sweep.scenario(i), name=f"{sweep.base_name}#{r.seed}.{i}")
                 for i in range(r.samples)]  # fmt: skip
     if spec.longest_s is not None:

@@ -17,13 +17,11 @@ BEST = "best-settings.yaml"
 def _changed(tune, values: dict) -> dict:
     """The user's own settings file (if any) with the tuned values put in: only what
     differs from the shipped settings, as a settings file holds."""
-    from ..files import read_text
-    from ..validate import load_yaml
+    import copy
 
-    data = {} if tune.base_path is None else load_yaml(read_text(tune.base_path),
-                                                       tune.base_path) or {}  # fmt: skip
     from ..scenario.sweep import put
 
+    data = copy.deepcopy(tune.user_mapping)
     full = tune.settings_mapping({})
     for path, value in values.items():
         _copy_branch(full, data, path)

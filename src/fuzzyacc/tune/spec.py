@@ -139,6 +139,7 @@ class Tune:
         base = load_settings(self.base_path)  # checks the file; names it in errors
         user = {} if self.base_path is None else load_yaml(read_text(self.base_path),
                                                            self.base_path) or {}  # fmt: skip
+        self.user_mapping = user  # the base settings file's own (what best-settings keeps)
         self.base_mapping = merged(shipped_mapping(), user)
         self.base_settings = base
         self._partitions_from_engines()
