@@ -11,8 +11,9 @@ A parameter is a path into one of three mappings, by its first word:
 Each is varied by ``{min, max}`` (uniform) or a list of values (``mode: random``: drawn
 among them; ``mode: grid``: an axis of the grid, the samples its product). Draws come
 from the sweep's ``seed``, one stream per parameter path, so a sample's values depend on
-the seed and its index only. Every sample is checked as its scenario, vehicle and
-settings would be, through the same validation as their files.
+the seed and its index only. A parameter may name several paths separated by commas,
+which all take its value. Every sample is checked as its scenario, vehicle and settings
+would be, through the same validation as their files.
 """
 
 from __future__ import annotations
@@ -95,9 +96,10 @@ class Sweep:
         vehicle = copy.deepcopy(self.vehicle_data) if self._varies("vehicle") else None
         settings = shipped_mapping() if self._varies("controller") else {}
         for p, value in self.values(i).items():
-            kind, path = p.split(".", 1)
-            target = {"scenario": scenario, "vehicle": vehicle, "controller": settings}[kind]
-            put(target, path, value, self.where, f"parameters.{p}", kind)
+            for field in fields_of(p):
+                kind, path = field.split(".", 1)
+                target = {"scenario": scenario, "vehicle": vehicle, "controller": settings}[kind]
+                put(target, path, value, self.where, f"parameters.{field}", kind)
         scenario["run"] = {**scenario.get("run", {}), "seed": sample_seed(self.spec.seed, i)}
         scenario["name"] = f"{self.base_name}#{i}"
         return scenario, vehicle, settings
@@ -109,7 +111,14 @@ class Sweep:
         return scenario
 
     def _varies(self, kind: str) -> bool:
-        return any(p.split(".", 1)[0] == kind for p in self.parameters)
+        return any(f.split(".", 1)[0] == kind for p in self.parameters for f in fields_of(p))
+
+
+def fields_of(parameter: str) -> list[str]:
+    """The field paths a parameter sets: one, or several separated by commas that all
+    take its value (``scenario.host.speed_kmh, scenario.lead.speed_kmh``: a lead at the
+    host's speed)."""
+    return [f.strip() for f in parameter.split(",")]
 
 
 def sample_seed(seed: int, i: int) -> int:
@@ -157,10 +166,10 @@ def load_sweep(path) -> Sweep:
     if spec.controller not in names():
         raise FormatError(path, None, unknown(spec.controller))
     for p, v in spec.parameters.items():
-        kind = p.split(".", 1)[0]
-        if kind not in KINDS or "." not in p:
-            raise FormatError(path, None, f"parameters.{p}: must start with one of "
-                              f"{', '.join(k + '.' for k in KINDS)}")  # fmt: skip
+        for field in fields_of(p):
+            if field.split(".", 1)[0] not in KINDS or "." not in field:
+                raise FormatError(path, None, f"parameters.{field}: must start with one of "
+                                  f"{', '.join(k + '.' for k in KINDS)}")  # fmt: skip
         if isinstance(v, Range) and v.max < v.min:
             raise FormatError(path, None, f"parameters.{p}: min above max")
     sweep = Sweep(spec, path, path.parent)

@@ -20,7 +20,7 @@ from ..control.settings import shipped_settings
 from ..errors import FormatError
 from ..metrics.suite import by_length
 from ..scenario.library import resolve
-from ..scenario.sweep import load_sweep, samples
+from ..scenario.sweep import fields_of, load_sweep, samples
 from ..sim._loop import CHANNELS
 from ..sim.closed_loop import Batch, car_of, run_compiled
 from .score import VIOLATION, score
@@ -36,7 +36,8 @@ def scenario_set(spec, folder: Path, where, label: str) -> list:
         out += [s for s, _ in resolve(str(local) if local.exists() else name)]
     for k, r in enumerate(spec.random):
         sweep = load_sweep(folder / r.sweep)
-        varied = [p for p in sweep.parameters if not p.startswith("scenario.")]
+        fields = [f for p in sweep.parameters for f in fields_of(p)]
+        varied = [f for f in fields if not f.startswith("scenario.")]
         if varied:
             raise FormatError(where, None, f"{label}.random[{k}].sweep: a tune's scenarios "
                               f"vary only scenario fields, not {varied[0]}")  # fmt: skip
