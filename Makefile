@@ -46,7 +46,7 @@ browser:
 	  else echo "note: chromium is not installed (needs root and apt-get)"; fi; }
 
 run: $(VENV)/.core
-	$(VENV)/bin/fuzzyacc run paper --out out --json out/paper.jsonl
+	$(VENV)/bin/fuzzyacc run paper --settings paper --out out --json out/paper.jsonl
 
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check src tests bench

@@ -35,10 +35,6 @@ SHORTER = {
         "examples/tune-fuzzy-pid.yaml",
         "examples/tune-quick.yaml",
     ),
-    "fuzzyacc tune examples/tune-pid.yaml --out out/tune-pid": (
-        "examples/tune-pid.yaml",
-        "examples/tune-quick.yaml",
-    ),
 }
 
 

@@ -33,7 +33,7 @@ def test_the_lowest_output_bounds_every_gain_in_range():
         _, rate = K.pid_rate(state, 0, K.A_CC, meas, dt, alpha)
         lowest = K.pid_lowest(state, 0, K.A_CC, error, rate, kc, K.CC, dt)
         out = K.pid_update(state.copy(), 0, K.A_CC, error, meas, *gains, dt, alpha, umin, umax,
-                           band)  # fmt: skip
+                           band, error)  # fmt: skip
         assert out >= lowest
         tight += out - lowest < 1e-3
     assert tight > 0  # the bound is reached, not just true

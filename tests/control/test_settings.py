@@ -33,7 +33,8 @@ def test_a_user_file_changes_only_what_it_names(tmp_path):
 
 def test_user_settings_change_the_run(tmp_path):
     f = tmp_path / "stiff.yaml"
-    f.write_text("following: {base_gains: [0.3, 0.0, 0.9], output_scale: [0, 0, 0]}\n")
+    f.write_text("following: {base_gains: [0.3, 0.0, 0.9], output_scale: [0, 0, 0], "
+                 "error_limits: [-.inf, .inf]}\n")  # fmt: skip
     cut = PAPER["paper-fc-cutin"]
     ours, theirs = simulate([cut]), simulate([cut], settings=load_settings(f))
     assert theirs.speed.min() < ours.speed.min() - 0.5  # brakes harder on the cut-in

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fuzzyacc.control.settings import shipped_settings
+from fuzzyacc.control.settings import load_settings
 from fuzzyacc.metrics.string import (
     damps,
     fitted_policy,
@@ -59,16 +59,18 @@ def test_sinusoid_amplitude_is_exact():
     assert sinusoid_amplitude(t, x, 0.2) == pytest.approx(0.3, rel=1e-9)
 
 
-def test_frequency_test_agrees_with_the_linear_spacing_loop():
-    """With a = kp*e + kd*de/dt on e = gap - (d0 + h*v), the car-to-car gain exceeds 1
-    at low frequency unless kp*h^2 >= 2; the shipped gains (kp = 0.078 /s², h = 1.5 s)
-    give 0.18, so the gain must pass 1 at low frequency and fall well below it at
-    0.2 Hz, where the car's own lag filters the lead's motion."""
-    s = shipped_settings()
+def test_the_paper_structure_amplifies_at_low_frequency_as_its_linear_loop_says():
+    """With a = kp*e + kd*de/dt on e = gap - (d0 + h*v) (the paper's structure: the
+    derivative on the whole error), the car-to-car gain exceeds 1 at low frequency
+    unless kp*h^2 >= 2; the paper's gains (kp = 0.078 /s², h = 1.5 s) give 0.18, so the
+    gain must pass 1 at low frequency and fall well below it at 0.2 Hz, where the car's
+    own lag filters the lead's motion. (The shipped defaults, the derivative on the
+    range rate, are string stable: tests/control/test_stability.py.)"""
+    s = load_settings("paper")
     kp = s.following.base_gains[0]
     h = s.safe_distance["constant-time-gap"].time_gap
-    assert kp * h**2 < 2
-    r = frequency_response([0.02, 0.2], cars=2, controllers=("pid", "fuzzy-pid"))
+    assert kp * h**2 < 2 and s.following.derivative_on == "error"
+    r = frequency_response([0.02, 0.2], cars=2, controllers=("pid", "fuzzy-pid"), settings=s)
     for controller, rows in r.groupby("controller"):
         low = rows[rows.frequency_hz == 0.02]["gain"]
         high = rows[rows.frequency_hz == 0.2]["gain"]

@@ -4,9 +4,10 @@ speed: the case a sweep found (docs/control.md, the kinematic floor)."""
 import numpy as np
 import pytest
 
-from fuzzyacc.control.settings import settings_from_mapping, shipped_settings
+from fuzzyacc.control.settings import merged, presets, settings_from_mapping, shipped_settings
 from fuzzyacc.scenario.files import load_scenario_file
 from fuzzyacc.sim.closed_loop import simulate
+from fuzzyacc.validate import load_yaml
 
 #: (lead braking m/s², lead km/h, host km/h): leads faster than the host at the start
 #: that brake to a stop at 1.1-1.5 m/s², the host closing in at its 110 km/h set speed
@@ -44,8 +45,9 @@ def test_stops_behind_a_lead_braking_gently_to_a_stop(scenarios):
 
 
 def test_without_the_stopping_need_below_1_5_ms2_the_host_runs_into_them(scenarios):
-    """With the threshold it had, the relaxed needs brake too late: every one comes
-    closer than 2 m, and one collides."""
-    before = settings_from_mapping({"floor_lead_braking": 1.5}, "floor 1.5")
+    """With the paper's structure (no approach planner) and the threshold it had, the
+    relaxed needs brake too late: every one comes closer than 2 m, and one collides."""
+    paper = load_yaml(presets()["paper"].read_text(encoding="utf-8"), "paper")
+    before = settings_from_mapping(merged(paper, {"floor_lead_braking": 1.5}), "floor 1.5")
     gaps = _stopped_gaps(simulate(scenarios, profile="iso15622", settings=before), scenarios)
     assert (gaps < 2.0).all() and (gaps < 0.0).any(), gaps

@@ -1,9 +1,11 @@
 """The paper's four tests: our figures beside the paper's, and the fuzzy PID against the
-fixed-gain PID with its base gains (the paper's claim)."""
+fixed-gain PID with its base gains (the paper's claim), both with the paper's structure
+(the ``paper`` settings preset); the shipped defaults on the same tests."""
 
 import numpy as np
 import pytest
 
+from fuzzyacc.control.settings import load_settings
 from fuzzyacc.metrics.compare import fuzzy_vs_pid
 from fuzzyacc.metrics.reference import reference_table
 from fuzzyacc.scenario.library import resolve
@@ -26,7 +28,17 @@ def cases():
 
 
 @pytest.fixture(scope="module")
-def runs(cases):
+def paper():
+    return load_settings("paper")
+
+
+@pytest.fixture(scope="module")
+def runs(cases, paper):
+    return simulate([s for s, _ in cases], settings=paper)
+
+
+@pytest.fixture(scope="module")
+def default_runs(cases):
     return simulate([s for s, _ in cases])
 
 
@@ -38,7 +50,9 @@ def test_figures_beside_the_papers(cases, runs):
     assert misses == KNOWN_MISSES
 
 
-def test_no_collision_and_the_set_speed_never_passed_by_more_than_1_kmh(cases, runs):
+@pytest.mark.parametrize("which", ["runs", "default_runs"])
+def test_no_collision_and_the_set_speed_never_passed_by_more_than_1_kmh(cases, which, request):
+    runs = request.getfixturevalue(which)
     for scenario, _ in cases:
         run = runs[runs.scenario == scenario.name]
         assert np.nanmin(run.gap.to_numpy(), initial=np.inf) > 0, scenario.name
@@ -47,11 +61,11 @@ def test_no_collision_and_the_set_speed_never_passed_by_more_than_1_kmh(cases, r
         assert v[reached:].max() <= scenario.set_speed + 1 / 3.6, scenario.name
 
 
-def test_fuzzy_pid_beats_the_fixed_gain_pid_on_all_four(cases):
+def test_fuzzy_pid_beats_the_fixed_gain_pid_on_all_four(cases, paper):
     """The paper's claim: on each test the fuzzy PID settles sooner or overshoots less
     than the fixed-gain PID with its base gains, without a higher peak acceleration
     (``metrics.compare.wins``); each FC test by at least 3 % (not a rounding)."""
-    table, verdict = fuzzy_vs_pid([s for s, _ in cases])
+    table, verdict = fuzzy_vs_pid([s for s, _ in cases], settings=paper)
     print("\n" + table.to_string(index=False))
     assert all(verdict.values()), verdict
     for name in ("paper-fc-follow", "paper-fc-cutin"):

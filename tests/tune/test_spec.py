@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from fuzzyacc.cli import main
+from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.errors import FormatError
 from fuzzyacc.tune import load_tune
 
@@ -16,7 +17,8 @@ EXAMPLES = Path(__file__).parents[2] / "examples"
 def test_the_example_reads_with_its_start_values():
     tune = load_tune(EXAMPLES / "tune-fuzzy-pid.yaml")
     assert tune.spec.controller == "fuzzy-pid"
-    assert tune.start["following.base_gains[0]"] == pytest.approx(0.07779)
+    shipped = shipped_settings()
+    assert tune.start["following.base_gains[0]"] == shipped.following.base_gains[0]
     assert tune.start["cruise.base_gains[0]"] == pytest.approx(0.74)
     values = {p: tune.spec.parameters[p].max for p in tune.paths}
     settings = tune.settings(values, "at the highest")
@@ -33,7 +35,7 @@ BAD = [
     ("following.base_gains[0]: {min: 0.02, max: 0.3, log: true}",
      "following.base_gains[0]: {min: 0.0, max: 0.3, log: true}", "a log scale needs min > 0"),
     ("following.base_gains[0]: {min: 0.02, max: 0.3, log: true}",
-     "following.base_gains[0]: {min: 0.1, max: 0.3}", "outside [0.1, 0.3]"),
+     "following.base_gains[0]: {min: 0.3, max: 0.6}", "outside [0.3, 0.6]"),
     ("floor_jerk: {min: 1.5, max: 3.5}", "floor_jerk: {min: -1.5, max: 3.5}", "floor_jerk"),
     ("controller: fuzzy-pid", "controller: fuzy-pid", "did you mean fuzzy-pid"),
     ("controller: fuzzy-pid", "controller: idm", "no compiled step"),

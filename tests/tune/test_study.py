@@ -162,7 +162,7 @@ optimizer: {population: 3, generations: 1}
     for j, (name, cars) in enumerate([("platoon7", 4), ("platoon4", 3)]):
         ratios = platoon(resolve_platoon(name), cars)["ours"]["l2_ratio"]
         assert got["string_l2"][0, j] == pytest.approx(max(ratios), rel=1e-12)
-    assert got["string_l2"][0, 0] > 1.0  # the shipped settings amplify (docs/traffic.md)
+    assert got["string_l2"][0, 0] <= 1.0  # the shipped settings damp it (docs/traffic.md)
 
 
 def test_candidates_that_break_a_rule_between_fields_score_as_invalid(tmp_path):

@@ -6,11 +6,11 @@ import sys
 
 from .. import __version__
 from ..errors import FuzzyaccError
-from . import fmu, fuzzy, listing, recorded, run, suite, sweep, tune, vehicle, warmup
+from . import fmu, fuzzy, listing, recorded, run, stability, suite, sweep, tune, vehicle, warmup
 from .common import Parser, UserError, unrecognized
 
 #: the commands in the order ``--help`` shows them
-COMMANDS = (run, suite, sweep, tune, recorded, vehicle, fuzzy, fmu, listing, warmup)
+COMMANDS = (run, suite, sweep, tune, recorded, stability, vehicle, fuzzy, fmu, listing, warmup)
 
 
 def parser() -> Parser:

@@ -27,7 +27,8 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # ACC state, per row: the two PIDs (integral, filtered measurement, its rate, primed),
 # then the switch, hold, transfer and lead-tracking state; E1..GAINED carry values from
-# prepare to finish within a step, AFC..SLOT from the FC's half of finish to the CC's
+# prepare to finish within a step, AFC..SLOT from the FC's half of finish to the CC's;
+# PLAN, PLANNING: the approach planner's command and whether it is in charge
 (
     A_CC_INT,
     A_CC_FILT,
@@ -57,8 +58,10 @@ _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
     A_AFC,
     A_IFC,
     A_SLOT,
+    A_PLAN,
+    A_PLANNING,
     A_N,
-) = range(29)
+) = range(31)
 A_CC, A_FC = A_CC_INT, A_FC_INT  # first column of each PID's state
 NO_TRACK = -1.0  # A_TRK_R without a target track
 # m/s²: how far below the CC's lowest possible command the FC's must be for the CC's
@@ -92,8 +95,24 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     G_TRACK_HOLD,
     G_FLOOR_BRAKING,
     G_TARGET_JUMP,
+    G_PLAN,
+    G_PLAN_MARGIN,
+    G_PLAN_ON,
+    G_PLAN_OFF,
+    G_PLAN_ROOM,
+    G_PLAN_LEAD,
+    G_PLAN_VSOFT,
+    G_PLAN_ASOFT,
+    G_PLAN_JERK,
+    G_REST_A,
+    G_PLAN_HORIZON,
+    G_FC_RANGE,
+    G_FC_ELO,
+    G_FC_EHI,
+    G_FLOOR_LEAD,
+    G_FLOOR_HORIZON,
     G_N,
-) = range(23)
+) = range(39)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
@@ -141,13 +160,14 @@ def pid_measure(A, b, c, meas, dt, alpha):
 
 
 @_inline
-def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band):
+def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, gate):
     """One step of the PID whose state starts at column ``c`` of row ``b``: derivative
-    on the filtered measurement, integral separation, conditional-integration
+    on the filtered measurement, integral separation (the integral acts while ``gate``,
+    the error before any limit, lies within ``band``), conditional-integration
     anti-windup. Returns the clipped output."""
     rate = pid_measure(A, b, c, meas, dt, alpha)
     p_and_d = kp * error - kd * rate
-    cand = A[b, c] + (ki * error * dt if abs(error) <= band else 0.0)
+    cand = A[b, c] + (ki * error * dt if abs(gate) <= band else 0.0)
     u = p_and_d + cand
     if not ((u > umax and error > 0.0) or (u < umin and error < 0.0)):
         A[b, c] = cand
@@ -212,18 +232,111 @@ def closing_need(rng, vr, d0):
 
 
 @_inline
-def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from):
+def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from, horizon):
     """``-v² / (2 (d - d0 + v_lead² / (2 b)))`` behind a lead braking at ``b = -lead_acc``
     (m/s²): the constant deceleration that stops the host at the standstill gap behind
     the point where the lead will stop. +inf (no need) while the lead brakes at less
-    than ``braking_from``; -inf where even that room is gone."""
+    than ``braking_from`` or would take longer than ``horizon`` s to stop; -inf where
+    even that room is gone."""
     brake = -lead_acc
-    if brake <= braking_from or v <= 0.0:
+    if brake <= braking_from or v <= 0.0 or lead_speed > brake * horizon:
         return math.inf
     room = rng - d0 + lead_speed * lead_speed / (2.0 * brake)
     if room <= 0.0:
         return -math.inf
     return -v * v / (2.0 * room)
+
+
+@_inline
+def _profile_distance(u, us, a_s, a1):
+    """How far (m) the gap closes while the closing speed ``u`` falls to zero, braking at
+    ``a1`` down to ``us``, then at a deceleration that falls linearly with the closing
+    speed to ``a_s`` at zero (m/s, m/s²)."""
+    w = min(u, us)
+    k = (a1 - a_s) / us if us > 0.0 else 0.0
+    if k * w < 1e-9 * a_s:
+        soft = w * w / (2.0 * a_s)
+    else:
+        soft = w / k - a_s / (k * k) * math.log1p(k * w / a_s)
+    return soft + (u * u - w * w) / (2.0 * a1)
+
+
+@_inline
+def planned_decel(v, v_end, room, v_soft, a_soft):
+    """The deceleration (m/s², >= 0) to brake at now to come from ``v`` down to
+    ``v_end`` (the speed of the vehicle ahead, which holds it) as the gap closes by
+    ``room`` m: constant if ``a_soft`` or less will do; otherwise the constant
+    deceleration whose braking eases off linearly below ``v_soft`` to ``a_soft`` at the
+    end (a soft stop, no step), at this speed. 0 when the host is not faster, +inf when
+    there is no room."""
+    u = v - v_end
+    if u <= 0.0:
+        return 0.0
+    if room <= 0.0:
+        return math.inf
+    const = u * u / (2.0 * room)
+    us = max(v_soft - v_end, 0.0)
+    if const <= a_soft or us <= 0.0:
+        return const
+    lo, hi = a_soft, 2.0 * const
+    for _ in range(60):  # the distance falls as a1 grows: find where it is the room
+        if _profile_distance(u, us, a_soft, hi) <= room:
+            break
+        lo, hi = hi, 2.0 * hi
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        if _profile_distance(u, us, a_soft, mid) > room:
+            lo = mid
+        else:
+            hi = mid
+    if u >= us:
+        return hi
+    return a_soft + (hi - a_soft) * u / us
+
+
+@_inline
+def approach_plan(R, G, b, rng, v, lead_speed, lead_acc):
+    """The approach planner's need: the constant deceleration (m/s², >= 0) that ends
+    the approach ``G_PLAN_MARGIN`` beyond where it should, and the room it has (m).
+    Two plans, the harder wins: reach the lead's speed at the time gap behind it (its
+    speed held), and, behind a lead braking harder than ``G_PLAN_LEAD`` that would stop
+    within ``G_PLAN_HORIZON`` s, stop behind where it will stop (a lead further from
+    its stop may well stop braking first: a stop that far ahead is no plan)."""
+    end = R[b, R_D0] + G[G_PLAN_MARGIN]
+    lead_v = max(lead_speed, 0.0)
+    room = rng - end - R[b, R_H] * lead_v
+    # inside that gap already: following, the PID's part, not an approach
+    need = planned_decel(v, lead_v, room, G[G_PLAN_VSOFT], G[G_PLAN_ASOFT]) if room > 0.0 else 0.0
+    brake = -lead_acc
+    if brake > G[G_PLAN_LEAD] and lead_v <= brake * G[G_PLAN_HORIZON]:
+        stop_room = rng - end + lead_v * lead_v / (2.0 * brake)
+        stop = planned_decel(v, 0.0, stop_room, G[G_PLAN_VSOFT], G[G_PLAN_ASOFT])
+        if stop > need:
+            need, room = stop, stop_room
+    return need, room
+
+
+@_inline
+def plan_step(A, R, G, b, rng, v, lead_speed, lead_acc, a_prev, gained):
+    """The planner's command (m/s²) this step, or NaN where it is not in charge. It
+    takes over from the PID when an approach from afar needs at least ``G_PLAN_ON``,
+    hands back below ``G_PLAN_OFF``, and moves its command at most at ``G_PLAN_JERK``
+    (a jerk-limited onset from the applied command)."""
+    planning = A[b, A_PLANNING] > 0.5 and not gained
+    need, room = approach_plan(R, G, b, rng, v, lead_speed, lead_acc)
+    if planning:
+        keep = need >= G[G_PLAN_OFF] and need < math.inf
+    else:
+        keep = need >= G[G_PLAN_ON] and need < math.inf and room >= G[G_PLAN_ROOM]
+    if not keep:
+        A[b, A_PLANNING] = 0.0
+        return math.nan
+    base = A[b, A_PLAN] if planning else a_prev
+    step = G[G_PLAN_JERK] * G[G_DT]
+    a_plan = min(max(-need, base - step), base + step)
+    A[b, A_PLAN] = a_plan
+    A[b, A_PLANNING] = 1.0
+    return a_plan
 
 
 @_inline
@@ -242,6 +355,12 @@ def _to_universe(Kc, c, k, x):
 
 
 @_inline
+def fc_measurement(G, e2, rng):
+    """What the FC's derivative differentiates: ``-E2``, or ``-d`` with ``G_FC_RANGE``."""
+    return -rng if G[G_FC_RANGE] > 0.5 else -e2
+
+
+@_inline
 def prepare(A, R, G, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     """First half of a step for row ``b``: errors, safe distance, and the fuzzy inputs
     (row ``j`` of ``xcc``, ``xfc``) on the engines' universes."""
@@ -256,7 +375,7 @@ def prepare(A, R, G, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     jumped = A[b, A_FOLLOW] > 0.5 and abs(rng - expected) > G[G_TARGET_JUMP]
     gained = target and (A[b, A_FOLLOW] < 0.5 or jumped)
     if gained:  # a new target: the spacing error starts here, not from a jump
-        A[b, A_FC_FILT] = -e2
+        A[b, A_FC_FILT] = fc_measurement(G, e2, rng)
     A[b, A_E1] = e1
     A[b, A_E2] = e2
     A[b, A_RNG] = rng
@@ -270,7 +389,7 @@ def prepare(A, R, G, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
 
 
 @_inline
-def _controller(A, Kc, G, b, c, col, error, meas, dk, j):
+def _controller(A, Kc, G, b, c, col, error, meas, dk, j, gate):
     fuzzy = G[G_FUZZY] > 0.5
     kp = scheduled_gain(Kc, c, 0, dk[j, 0], fuzzy)
     ki = scheduled_gain(Kc, c, 1, dk[j, 1], fuzzy)
@@ -289,6 +408,7 @@ def _controller(A, Kc, G, b, c, col, error, meas, dk, j):
         Kc[c, KC_UMIN],
         Kc[c, KC_UMAX],
         Kc[c, KC_BAND],
+        gate,
     )
 
 
@@ -301,7 +421,12 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
     target = rng >= 0.0
     gained = A[b, A_GAINED] > 0.5
     A[b, A_IFC] = A[b, A_FC_INT]
-    a_fc = _controller(A, Kc, G, b, FC, A_FC, e2, -e2, dkfc, j)
+    # the derivative acts on the error, or on the range alone (the range rate: the
+    # host's own acceleration then does not damp the spacing loop)
+    # (its P and I on the spacing error clipped: a large deficit, after a cut-in, is
+    # made up at a bounded rate, not braked away at once; the floor watches the threat)
+    e_pi = min(max(e2, G[G_FC_ELO]), G[G_FC_EHI])
+    a_fc = _controller(A, Kc, G, b, FC, A_FC, e_pi, fc_measurement(G, e2, rng), dkfc, j, e2)
     # standstill: hold behind a stopped lead; the lead moving off releases the hold
     lead_speed = v + vr
     stop = target and v < G[G_STOP_V] and lead_speed < G[G_GO_V]
@@ -310,15 +435,22 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
     released = holding and go
     holding = (holding and not go) or stop
     A[b, A_HOLD] = 1.0 if holding else 0.0
+    # the lead's acceleration as a radar tracker estimates it: its speed (range rate plus
+    # own speed), differenced and filtered
+    raw = 0.0 if gained else (vr + v - A[b, A_VR_PREV] - A[b, A_V_PREV]) / G[G_DT]
+    lead_acc = 0.0 if gained else A[b, A_LEAD_ACC] + G[G_LEAD_ALPHA] * (raw - A[b, A_LEAD_ACC])
+    lead_acc = flushed(lead_acc)  # a lead and host at rest decay it to 0
+    A[b, A_LEAD_ACC] = lead_acc
+    a_prev = A[b, A_PREV]
+    a_plan = math.nan
+    if G[G_PLAN] > 0.5 and target and not holding:
+        a_plan = plan_step(A, R, G, b, rng, v, lead_speed, lead_acc, a_prev, gained)
+    else:
+        A[b, A_PLANNING] = 0.0
     floor = math.inf
     if G[G_FLOOR] > 0.5:
-        # the lead's acceleration as a radar tracker estimates it: its speed (range rate
-        # plus own speed), differenced and filtered; the floor relaxes as the gap opens or
-        # exceeds the safe distance, so it acts on a real threat only
-        raw = 0.0 if gained else (vr + v - A[b, A_VR_PREV] - A[b, A_V_PREV]) / G[G_DT]
-        lead_acc = 0.0 if gained else A[b, A_LEAD_ACC] + G[G_LEAD_ALPHA] * (raw - A[b, A_LEAD_ACC])
-        lead_acc = flushed(lead_acc)  # a lead and host at rest decay it to 0
-        A[b, A_LEAD_ACC] = lead_acc
+        # the floor relaxes as the gap opens or exceeds the safe distance, so it acts on a
+        # real threat only
         if target:
             # two needs, each relaxed as the gap opens (opening speed, gap beyond the safe
             # distance): the lead's braking, and the closing speed's own kinematic need,
@@ -326,22 +458,32 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
             # closed fast is no excuse)
             opening = G[G_RELAX_V] * max(vr, 0.0)
             surplus = G[G_RELAX_E] * max(e2, 0.0)
-            lead_need = min(lead_acc, 0.0) + opening + surplus
+            # (the planner, when in charge, plans for the lead's braking itself; the
+            # lead's need can be left out: a string-stable PID answers a braking lead)
+            lead_need = math.inf
+            if math.isnan(a_plan) and G[G_FLOOR_LEAD] > 0.5:
+                lead_need = min(lead_acc, 0.0) + opening + surplus
             fade = math.exp(-max(-vr, 0.0) / G[G_FLOOR_VREF])
             closing = closing_need(rng, vr, R[b, R_D0]) + opening + surplus * fade
             # and, behind a braking lead, stopping behind where it will stop: no
             # relaxation, a long gap is already in the room it counts
-            stopping = stopping_need(rng, v, lead_speed, lead_acc, R[b, R_D0], G[G_FLOOR_BRAKING])
+            stopping = stopping_need(rng, v, lead_speed, lead_acc, R[b, R_D0],
+                                     G[G_FLOOR_BRAKING], G[G_FLOOR_HORIZON])  # fmt: skip
             floor = min(lead_need, closing, stopping)
     # bumpless transfer: the controller taking over starts from the applied command,
     # and the difference fades with the transfer time constant
-    a_prev = A[b, A_PREV]
     if gained:
         A[b, A_FC_OFF] = a_prev - a_fc
     elif released:  # the brakes let go: pull away from rest, not from the holding command
         A[b, A_FC_OFF] = max(a_prev, 0.0) - a_fc
     else:
         A[b, A_FC_OFF] = flushed(A[b, A_FC_OFF] * G[G_FADE])
+    # an approach from afar follows the planner, the PID's integral held; the transfer
+    # offset keeps the PID's command on the plan's, so the PID takes over from it and
+    # the difference fades (bumpless both ways)
+    if not math.isnan(a_plan):
+        A[b, A_FC_INT] = A[b, A_IFC]
+        A[b, A_FC_OFF] = a_plan - a_fc
     a_fc += A[b, A_FC_OFF]
     # the floor binds after the transfer (an emergency is not faded in) and comes on at
     # most at the floor's jerk, so it never makes the command jump either
@@ -377,7 +519,7 @@ def finish_cc(A, G, Kc, b, v, dkcc, j, exact):
     holding = A[b, A_HOLD] > 0.5
     a_fc = A[b, A_AFC]
     if exact:
-        a_cc = _controller(A, Kc, G, b, CC, A_CC, e1, v, dkcc, j)
+        a_cc = _controller(A, Kc, G, b, CC, A_CC, e1, v, dkcc, j, e1)
     else:
         pid_measure(A, b, A_CC, v, G[G_DT], Kc[CC, KC_ALPHA])
         a_cc = math.inf
@@ -394,8 +536,8 @@ def finish_cc(A, G, Kc, b, v, dkcc, j, exact):
     if (not fc_in_charge) or holding:
         A[b, A_FC_INT] = i_fc
     command = a_fc if fc_in_charge else a_cc
-    if holding:
-        command = G[G_HOLD_A]
+    if holding:  # rolling to rest at the braking it has (a step now would jolt), then held
+        command = G[G_HOLD_A] if v <= 0.0 else max(min(a_prev, -G[G_REST_A]), G[G_HOLD_A])
     command = saturate(command, a_prev, v, G)
     A[b, A_FOLLOW] = 1.0 if target else 0.0
     A[b, A_PREV] = command
@@ -507,7 +649,20 @@ def scratch(rows: int):
 def pid_batch(st, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, out):
     for b in range(st.shape[0]):
         out[b] = pid_update(
-            st, b, 0, error[b], meas[b], kp[b], ki[b], kd[b], dt, alpha, umin[b], umax[b], band
+            st,
+            b,
+            0,
+            error[b],
+            meas[b],
+            kp[b],
+            ki[b],
+            kd[b],
+            dt,
+            alpha,
+            umin[b],
+            umax[b],
+            band,
+            error[b],
         )
 
 

@@ -179,6 +179,7 @@ def _settings_vector(s, dt: float, profile, scheduled: bool) -> np.ndarray:
         stand["go_speed"],
         stand["hold_accel"],
     )
+    g[K.G_REST_A] = stand["rest_decel"]
     g[K.G_FLOOR] = 1.0 if s.kinematic_floor else 0.0
     g[K.G_FLOOR_JERK] = s.floor_jerk
     g[K.G_FLOOR_VREF] = s.floor_closing_speed
@@ -186,6 +187,16 @@ def _settings_vector(s, dt: float, profile, scheduled: bool) -> np.ndarray:
     g[K.G_TABLE] = 1.0 if s.gain_table else 0.0
     g[K.G_TRACK_HOLD] = s.target_hold
     g[K.G_FLOOR_BRAKING] = s.floor_lead_braking
+    g[K.G_FLOOR_LEAD] = 1.0 if s.floor_lead_need else 0.0
+    g[K.G_FLOOR_HORIZON] = s.floor_stop_horizon
     g[K.G_TARGET_JUMP] = s.target_jump
+    plan = s.approach
+    g[K.G_PLAN] = 1.0 if plan.enabled else 0.0
+    g[K.G_PLAN_MARGIN], g[K.G_PLAN_ON], g[K.G_PLAN_OFF] = plan.margin, plan.engage, plan.release
+    g[K.G_PLAN_ROOM], g[K.G_PLAN_LEAD] = plan.min_room, plan.lead_braking
+    g[K.G_PLAN_VSOFT], g[K.G_PLAN_ASOFT] = plan.soft_speed, plan.soft_decel
+    g[K.G_PLAN_JERK], g[K.G_PLAN_HORIZON] = plan.jerk, plan.stop_horizon
+    g[K.G_FC_RANGE] = 1.0 if s.following.derivative_on == "range" else 0.0
+    g[K.G_FC_ELO], g[K.G_FC_EHI] = s.following.error_limits
     profile.settings(g)
     return g

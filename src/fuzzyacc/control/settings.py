@@ -76,6 +76,11 @@ class Controller(_Strict):
     output_scale: Triple
     integral_band: Positive = math.inf
     derivative_filter: NonNegative = 0.1  # s: time constant of the measurement filter
+    # what the derivative differentiates: the error, or (following only) the range, so
+    # that it acts on the range rate alone
+    derivative_on: Literal["error", "range"] = "error"
+    # m (following only): the P and I act on the spacing error clipped to these
+    error_limits: tuple[float, float] = (-math.inf, math.inf)
     gain_min: Triple = (0.0, 0.0, 0.0)
     gain_max: Triple = (math.inf, math.inf, math.inf)
     command_limits: tuple[float, float] = (-math.inf, math.inf)
@@ -88,6 +93,28 @@ class Standstill(_Strict):
     stop_speed: Positive
     go_speed: Positive
     hold_accel: Annotated[float, Field(lt=0)]
+    rest_decel: Positive  # m/s²: braking at least this while rolling to rest
+
+
+class Approach(_Strict):
+    """The following controller's approach planner (docs/control.md)."""
+
+    enabled: bool
+    margin: NonNegative  # m beyond the gap the approach should end at
+    engage: Positive  # m/s²: it takes over from the PID when an approach needs this
+    release: NonNegative  # m/s²: it hands back below this
+    min_room: NonNegative  # m: it takes over only with this much room to its end
+    lead_braking: NonNegative  # m/s²: a lead braking harder is planned for as stopping
+    stop_horizon: Positive  # s: ... once it would stop within this
+    soft_speed: NonNegative  # m/s: a stop's part below this speed ...
+    soft_decel: Positive  # m/s²: ... is left for this deceleration at most
+    jerk: Positive  # m/s³: its command moves at most this fast
+
+    @model_validator(mode="after")
+    def _band(self):
+        if self.release > self.engage:
+            raise ValueError(f"release ({self.release}) must not exceed engage ({self.engage})")
+        return self
 
 
 class ACCSettings(_Strict):
@@ -105,11 +132,20 @@ class ACCSettings(_Strict):
     target_hold: NonNegative  # s: a lost radar target is held this long
     target_jump: Positive  # m: a range this far off the track is another vehicle
     floor_lead_braking: NonNegative  # m/s²: lead braking from which the stop counts
+    floor_lead_need: bool = True  # the floor's first need: the lead's braking, relaxed
+    floor_stop_horizon: Positive = math.inf  # s: the stopping need for a lead this near its stop
+    approach: Approach
     gain_table: Annotated[int, Field(ge=0)] = 0  # points per axis; 0: exact evaluation
     source: str = _SHIPPED  # where it was read: engine files are relative to it
 
     @model_validator(mode="after")
     def _table(self):
+        lo, hi = self.following.error_limits
+        if not lo < 0.0 < hi:
+            raise ValueError(f"following.error_limits ({lo}, {hi}): the lower must be below "
+                             "0 and the upper above it")  # fmt: skip
+        if self.cruise.derivative_on != "error":
+            raise ValueError("cruise.derivative_on: the cruise controller has no range: 'error'")
         if self.gain_table == 1:
             raise ValueError("gain_table must be 0 (exact) or at least 2 points per axis")
         return self
@@ -195,10 +231,20 @@ def shipped_settings() -> ACCSettings:
     return validate(ACCSettings, _shipped_data(), _SHIPPED, "settings")
 
 
+def presets() -> dict[str, Path]:
+    """The named settings files shipped beside the defaults (``data/control/presets``):
+    name -> file. ``paper``: the paper's structure, as it reproduces the paper's tests."""
+    folder = resources.files("fuzzyacc") / "data" / "control" / "presets"
+    return {f.name[:-5]: Path(str(f)) for f in folder.iterdir() if f.name.endswith(".yaml")}
+
+
 def load_settings(path=None) -> ACCSettings:
-    """The shipped settings, with a user's settings file merged over them."""
+    """The shipped settings, with a user's settings file merged over them; ``path`` may
+    also name a preset (:func:`presets`), where no file of that name exists."""
     if path is None:
         return shipped_settings()
+    if not Path(path).exists() and str(path) in presets():
+        path = presets()[str(path)]
     path = Path(path)
     user = load_yaml(read_text(path), path)
     if user is None:

@@ -1,0 +1,86 @@
+"""The approach planner: its deceleration against closed forms, and what it does on
+the gentle-stop and far-stop families (examples/families/)."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from fuzzyacc.control import _kernels as K
+from fuzzyacc.control.settings import load_settings, shipped_settings
+from fuzzyacc.metrics.stops import family_table
+
+FAMILIES = Path(__file__).parents[2] / "examples" / "families"
+#: ISO 15622's limit: what an ACC may command (m/s²)
+AUTHORITY = 3.5
+
+
+def test_a_need_within_the_soft_deceleration_is_the_constant_one():
+    assert K.planned_decel(10.0, 4.0, 50.0, 4.17, 0.8) == pytest.approx(36.0 / 100.0)
+    assert K.planned_decel(3.0, 0.0, 9.0, 4.17, 0.8) == pytest.approx(0.5)
+    assert K.planned_decel(3.0, 5.0, 9.0, 4.17, 0.8) == 0.0  # not faster: no need
+    assert K.planned_decel(3.0, 0.0, 0.0, 4.17, 0.8) == math.inf  # no room
+
+
+@pytest.mark.parametrize("v, room", [(27.8, 140.0), (12.0, 40.0), (20.0, 70.0)])
+def test_the_soft_stop_profile_stops_in_the_room_it_was_given(v, room):
+    """Braking as the planner says at every speed (a1 down to 15 km/h, then easing off
+    linearly to the soft deceleration at rest) covers exactly ``room``."""
+    soft_speed, soft = 4.17, 0.8
+    a1 = K.planned_decel(v, 0.0, room, soft_speed, soft)
+    assert a1 > v * v / (2 * room)  # the soft end costs the rest some deceleration
+
+    def decel(u):
+        return a1 if u >= soft_speed else soft + (a1 - soft) * u / soft_speed
+
+    def rhs(_, y):
+        return [-decel(max(y[0], 0.0)), max(y[0], 0.0)]
+
+    stop = lambda _, y: y[0] - 1e-9  # noqa: E731
+    stop.terminal = True
+    run = solve_ivp(rhs, (0.0, 100.0), [v, 0.0], events=stop, max_step=0.01, rtol=1e-9)
+    assert run.y[1, -1] == pytest.approx(room, rel=1e-4)
+    # and recomputed on the way, the plan says the same deceleration (it is a plan)
+    k = np.searchsorted(-run.y[0], -0.5 * (v + soft_speed))
+    again = K.planned_decel(run.y[0, k], 0.0, room - run.y[1, k], soft_speed, soft)
+    assert again == pytest.approx(a1, rel=2e-3)
+
+
+@pytest.fixture(scope="module")
+def gentle():
+    return family_table(FAMILIES / "gentle-stops.yaml")
+
+
+@pytest.fixture(scope="module")
+def far():
+    return family_table(FAMILIES / "far-stops.yaml")
+
+
+def test_gentle_stops_brake_no_harder_than_the_lead_and_stop_behind_it(gentle):
+    assert len(gentle) >= 20 and not gentle.collision.any()
+    assert (gentle.peak_decel_2s <= gentle.lead_peak_decel_2s + 0.5).all(), gentle.peak_decel_2s
+    assert (gentle.low_speed_decel <= 2.0).all(), gentle.low_speed_decel
+    # stopped 2-5 m behind the lead: the standstill gap (3 m) plus the plan's margin
+    assert gentle.stopped_gap_m.between(2.0, 5.0).all(), gentle.stopped_gap_m
+
+
+def test_far_stops_within_authority_brake_about_as_the_scenario_needs(far):
+    within = far[far.first_seen_need <= AUTHORITY]
+    assert len(within) >= 12 and not within.collision.any()
+    allowed = 1.25 * within.first_seen_need + 0.3
+    assert (within.peak_decel_2s <= allowed).all(), (within.peak_decel_2s - allowed).max()
+    # grades of both signs among them
+    grade = within["scenario.road.grade_pct"]
+    assert grade.min() < -4 and grade.max() > 4
+
+
+def test_the_papers_structure_ends_gentle_stops_hard():
+    """The mechanism the shipped controller removes: the paper's PID (its derivative on
+    the error) and the floor match the lead's deceleration but keep the closing speed,
+    and brake hard in the last seconds (the shipped controller: none, above)."""
+    paper = load_settings("paper")
+    assert not paper.approach.enabled and shipped_settings().approach.enabled
+    before = family_table(FAMILIES / "gentle-stops.yaml", settings=paper)
+    assert (before.low_speed_decel > 2.0).sum() >= 3, before.low_speed_decel
