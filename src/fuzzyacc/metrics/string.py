@@ -95,10 +95,9 @@ def damps(metrics: dict) -> bool:
 
 def sinusoid_amplitude(t, x, frequency: float) -> float:
     """Amplitude at ``frequency`` (Hz) of ``x`` by least squares (with a mean term)."""
-    w = 2 * np.pi * frequency
-    design = np.column_stack([np.ones_like(t), np.sin(w * t), np.cos(w * t)])
-    (_, a, b), *_ = np.linalg.lstsq(design, x, rcond=None)
-    return float(np.hypot(a, b))
+    from ..vehicle.identify import phasor
+
+    return abs(phasor(t, x, frequency))
 
 
 def sweep_duration(frequency: float) -> float:
