@@ -18,6 +18,11 @@ class FormatError(FuzzyaccError):
         super().__init__(f"{where}: {message}")
 
 
+class SimulationError(FuzzyaccError):
+    """A run whose record went non-finite: it has no verdict (its inputs lie outside what
+    the models hold)."""
+
+
 def did_you_mean(name: str, choices) -> str:
     """`` (did you mean X?)`` for the choice nearest to ``name``, or ``""``."""
     import difflib

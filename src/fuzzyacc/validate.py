@@ -3,22 +3,126 @@ that name the file, the field and what is wrong (shared by every layer's files).
 
 from __future__ import annotations
 
+import math
 import re
 import typing
+from typing import Annotated
 
 import yaml
-from pydantic import BaseModel, ValidationError
+from pydantic import AfterValidator, AllowInfNan, BaseModel, ConfigDict, Field, ValidationError
+from pydantic import Strict as _StrictType
 
 from .errors import FormatError, did_you_mean
 
+#: the most values a document may hold once its aliases are expanded: a file of a few
+#: lines must not expand to billions (the "billion laughs")
+MAX_VALUES = 1_000_000
+_MERGE = "tag:yaml.org,2002:merge"
+
+
+class _Loader(yaml.SafeLoader):
+    """The safe loader, refusing what it would otherwise read silently: a key given twice
+    in one mapping (PyYAML keeps the last) and ``!!binary`` (bytes, which pydantic would
+    read as a number)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            if key_node.tag == _MERGE:
+                continue  # a merge (<<) may be overridden: that is what it is for
+            key = self.construct_object(key_node, deep=True)
+            if isinstance(key, typing.Hashable) and key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key!r} given twice", key_node.start_mark
+                )
+            if isinstance(key, typing.Hashable):
+                seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
+def _binary(loader, node):
+    raise yaml.constructor.ConstructorError(None, None, "!!binary is not accepted", node.start_mark)
+
+
+_Loader.add_constructor("tag:yaml.org,2002:binary", _binary)
+# YAML 1.2's exponents (1e6, 1.5e3, 2E-3), which YAML 1.1 reads as text without a
+# point and a sign (integers still resolve as integers first)
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9]+)[eE][-+]?[0-9]+$"),
+    list("-+.0123456789"),
+)
+
+
+def _check_values(doc, where) -> None:
+    """Refuse a document that expands beyond :data:`MAX_VALUES` values or holds a NaN
+    (no field of any file means "not a number"); each shared node is counted as often as
+    it is referenced, but walked once."""
+    sizes: dict[int, int] = {}
+
+    def size(node, path) -> int:
+        if isinstance(node, float) and math.isnan(node):
+            raise FormatError(where, None, f"{path or 'file'}: NaN is not accepted")
+        if not isinstance(node, dict | list):
+            return 1
+        if id(node) in sizes:
+            return sizes[id(node)]
+        items = node.items() if isinstance(node, dict) else enumerate(node)
+        total = 1
+        for key, value in items:
+            total += size(value, f"{path}[{key}]" if isinstance(key, int) else
+                          (f"{path}.{key}" if path else str(key)))  # fmt: skip
+            if total > MAX_VALUES:
+                raise FormatError(where, None, f"expands to more than {MAX_VALUES:,} values "
+                                  "(aliases): not a parameter file")  # fmt: skip
+        sizes[id(node)] = total
+        return total
+
+    size(doc, "")
+
 
 def load_yaml(text: str, where):
-    """Parse YAML with the safe loader; errors name the file and the line."""
+    """Parse YAML with the safe loader; errors name the file and the line. A key given
+    twice, ``!!binary``, a NaN, nesting deeper than Python recurses and a document that
+    expands beyond :data:`MAX_VALUES` values are errors too."""
     try:
-        return yaml.safe_load(text)
+        doc = yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
-        raise FormatError(where, mark.line + 1 if mark else None, "not valid YAML") from None
+        problem = getattr(err, "problem", None)
+        what = problem if isinstance(err, yaml.constructor.ConstructorError) else "not valid YAML"
+        raise FormatError(where, mark.line + 1 if mark else None, what) from None
+    except RecursionError:
+        raise FormatError(where, None, "nested too deeply") from None
+    try:
+        _check_values(doc, where)
+    except RecursionError:
+        raise FormatError(where, None, "nested too deeply") from None
+    return doc
+
+
+def _not_nan(x: float) -> float:
+    if math.isnan(x):
+        raise ValueError("must be a number, not NaN")
+    return x
+
+
+#: a number as a file gives it: an integer or a decimal (not ``true``, not ``"1"``),
+#: finite
+Real = Annotated[float, _StrictType(), AllowInfNan(False)]
+#: a limit that may be left open: a number or +-``.inf`` (never NaN)
+Limit = Annotated[float, _StrictType(), AllowInfNan(True), AfterValidator(_not_nan)]
+Positive = Annotated[Real, Field(gt=0)]
+NonNegative = Annotated[Real, Field(ge=0)]
+Fraction = Annotated[Real, Field(ge=0, le=1)]
+PositiveLimit = Annotated[Limit, Field(gt=0)]
+
+
+#: every file's model: unknown keys refused, numbers finite unless a field says
+#: (:data:`Limit`); ``FROZEN``: the same, immutable once read. (Each module declares
+#: its own base with one of these, so that linters see a pydantic model.)
+STRICT = ConfigDict(extra="forbid", allow_inf_nan=False)
+FROZEN = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
 
 
 #: how pydantic tags the branch of a union in an error's location: not part of the path

@@ -1,13 +1,21 @@
 """Controller settings: the shipped file validated, a user's file merged over it."""
 
 import pytest
+import yaml
 
 from fuzzyacc.control.acc import ACC
-from fuzzyacc.control.settings import load_settings, shipped_settings
+from fuzzyacc.control.settings import (
+    load_settings,
+    presets,
+    settings_from_mapping,
+    shipped_settings,
+)
 from fuzzyacc.errors import FormatError
+from fuzzyacc.fmi.export import _plain
 from fuzzyacc.fuzzy.io import builtin_engine, save_engine
 from fuzzyacc.scenario.paper import PAPER
 from fuzzyacc.sim.closed_loop import simulate
+from fuzzyacc.validate import load_yaml
 
 
 def test_shipped_settings_are_valid_and_complete():
@@ -87,3 +95,14 @@ def test_gain_table_needs_two_points_or_none(tmp_path):
         load_settings(f)
     f.write_text("gain_table: 241\n")
     assert load_settings(f).gain_table == 241
+
+
+@pytest.mark.parametrize("name", [None, *sorted(presets())])
+def test_settings_written_out_read_back_the_same(name):
+    """Open limits (gain_max, error_limits, jerk limits: .inf) survive a round trip
+    through YAML, as an FMU's settings.yaml makes it; only NaN is refused."""
+    settings = load_settings(name)
+    data = _plain(settings.model_dump(exclude={"source"}))
+    text = yaml.safe_dump(data, sort_keys=False)
+    again = settings_from_mapping(load_yaml(text, "settings.yaml"), "settings.yaml")
+    assert again.model_dump(exclude={"source"}) == settings.model_dump(exclude={"source"})

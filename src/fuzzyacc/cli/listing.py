@@ -5,8 +5,7 @@ from __future__ import annotations
 
 from importlib import resources
 
-import yaml
-
+from ..validate import load_yaml
 from .common import DEFAULT_PROFILE, PROFILES
 
 KINDS = ("scenarios", "suites", "traces", "engines", "controllers", "vehicles", "profiles")
@@ -16,7 +15,7 @@ def _description(resource) -> str:
     """A shipped YAML file's ``description`` (read, not validated: these are ours), else
     the first sentence of its opening comment."""
     text = resource.read_text(encoding="utf-8")
-    data = yaml.safe_load(text)
+    data = load_yaml(text, resource.name)
     if isinstance(data, dict) and data.get("description"):
         return " ".join(str(data["description"]).split())
     comment = []

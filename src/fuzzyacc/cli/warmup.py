@@ -18,7 +18,8 @@ def cmd_warmup(args) -> None:
     (scenario, _), *_ = resolve("paper-fc-cutin")
     short = dataclasses.replace(scenario, duration=1.0)
     simulate([short])  # the compiled loop, one row
-    simulate([short] * PARALLEL_FROM)  # ... on several threads
+    rows = [dataclasses.replace(short, name=f"{short.name}-{k}") for k in range(PARALLEL_FROM)]
+    simulate(rows)  # ... on several threads
     simulate([short], controller="idm")  # the loop stepped from Python: plant, lower
     engine = builtin_engine("fc-paper")
     for rows in (1, 10_000):  # the engine alone, serial and parallel

@@ -17,15 +17,22 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, Field, model_validator
 
 from ..errors import FormatError
 from ..files import read_text
-from ..validate import load_yaml, validate
+from ..validate import (
+    FROZEN,
+    Limit,
+    NonNegative,
+    Positive,
+    PositiveLimit,
+    Real,
+    load_yaml,
+    validate,
+)
 
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
-Triple = tuple[float, float, float]
+Triple = tuple[Real, Real, Real]
 
 PROFILES = ("paper", "iso15622")
 #: the saturation profile wherever none is named: the paper's, the controller as designed
@@ -33,19 +40,20 @@ PROFILES = ("paper", "iso15622")
 DEFAULT_PROFILE = "paper"
 POLICIES = ("constant-time-gap", "variable-headway", "paper")
 _SHIPPED = "fuzzyacc:data/control/acc.yaml"
+MAX_GAIN_TABLE = 1001  # points per axis of a gain table
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = FROZEN
 
 
 class Saturation(_Strict):
     """Acceleration limits (m/s²) and a jerk limit (m/s³) linear in speed (m/s)."""
 
-    a_min: Annotated[float, Field(lt=0)]
+    a_min: Annotated[Real, Field(lt=0)]
     a_max: Positive
-    jerk_low_speed: Positive = math.inf  # at and below speed_low
-    jerk_high_speed: Positive = math.inf  # at and above speed_high
+    jerk_low_speed: PositiveLimit = math.inf  # at and below speed_low
+    jerk_high_speed: PositiveLimit = math.inf  # at and above speed_high
     speed_low: NonNegative = 5.0
     speed_high: Positive = 20.0
 
@@ -64,7 +72,7 @@ class Policy(_Strict):
     closing_gain: NonNegative = 0.0
     braking_gain: NonNegative = 0.0
     min_time_gap: NonNegative = 0.0
-    max_time_gap: Positive = math.inf
+    max_time_gap: PositiveLimit = math.inf
 
 
 class Controller(_Strict):
@@ -74,16 +82,16 @@ class Controller(_Strict):
     input_scale: tuple[Positive, Positive]
     base_gains: Triple
     output_scale: Triple
-    integral_band: Positive = math.inf
+    integral_band: PositiveLimit = math.inf
     derivative_filter: NonNegative = 0.1  # s: time constant of the measurement filter
     # what the derivative differentiates: the error, or (following only) the range, so
     # that it acts on the range rate alone
     derivative_on: Literal["error", "range"] = "error"
     # m (following only): the P and I act on the spacing error clipped to these
-    error_limits: tuple[float, float] = (-math.inf, math.inf)
+    error_limits: tuple[Limit, Limit] = (-math.inf, math.inf)
     gain_min: Triple = (0.0, 0.0, 0.0)
-    gain_max: Triple = (math.inf, math.inf, math.inf)
-    command_limits: tuple[float, float] = (-math.inf, math.inf)
+    gain_max: tuple[Limit, Limit, Limit] = (math.inf, math.inf, math.inf)
+    command_limits: tuple[Limit, Limit] = (-math.inf, math.inf)
     # variable of the engine -> widths between its consecutive peaks (a strong
     # triangular partition moved: fuzzy.partition); empty: the engine as it is
     partitions: dict[str, list[Positive]] = {}
@@ -92,7 +100,7 @@ class Controller(_Strict):
 class Standstill(_Strict):
     stop_speed: Positive
     go_speed: Positive
-    hold_accel: Annotated[float, Field(lt=0)]
+    hold_accel: Annotated[Real, Field(lt=0)]
     rest_decel: Positive  # m/s²: braking at least this while rolling to rest
 
 
@@ -133,9 +141,11 @@ class ACCSettings(_Strict):
     target_jump: Positive  # m: a range this far off the track is another vehicle
     floor_lead_braking: NonNegative  # m/s²: lead braking from which the stop counts
     floor_lead_need: bool = True  # the floor's first need: the lead's braking, relaxed
-    floor_stop_horizon: Positive = math.inf  # s: the stopping need for a lead this near its stop
+    # s: the stopping need for a lead this near its stop
+    floor_stop_horizon: PositiveLimit = math.inf
     approach: Approach
-    gain_table: Annotated[int, Field(ge=0)] = 0  # points per axis; 0: exact evaluation
+    # points per axis (at most MAX_GAIN_TABLE: 3 outputs of 1001 x 1001, 24 MB); 0: exact
+    gain_table: Annotated[int, Field(ge=0, le=MAX_GAIN_TABLE)] = 0
     source: str = _SHIPPED  # where it was read: engine files are relative to it
 
     @model_validator(mode="after")

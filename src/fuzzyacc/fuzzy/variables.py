@@ -27,6 +27,9 @@ DEFUZZIFIERS = {
     "wtsum": "wtsum",
     "WeightedSum": "wtsum",
 }
+#: the finest numeric defuzzification: points per output universe (the cost of an
+#: evaluation grows with it, per row)
+MAX_RESOLUTION = 10_000_000
 INTEGRAL = ("centroid", "bisector", "mom", "som", "lom")
 
 
@@ -114,8 +117,11 @@ class OutputVariable:
             )
         _set(self, "defuzzifier", DEFUZZIFIERS[self.defuzzifier])
         _set(self, "aggregation", snorm_name(self.aggregation))
-        if self.resolution is not None and int(self.resolution) < 1:
-            raise FuzzyError(f"output '{self.name}': resolution must be >= 1")
+        if self.resolution is not None and not 1 <= int(self.resolution) <= MAX_RESOLUTION:
+            raise FuzzyError(
+                f"output '{self.name}': resolution must be 1 to {MAX_RESOLUTION:,}, "
+                f"got {self.resolution}"
+            )
         sugeno = [isinstance(t, Constant | Linear) for t in self.terms.values()]
         if self.is_weighted:
             if not all(sugeno):

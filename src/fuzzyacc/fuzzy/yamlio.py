@@ -14,7 +14,9 @@ from pathlib import Path
 
 import yaml
 
+from ..errors import FormatError as BaseFormatError
 from ..files import read_text
+from ..validate import load_yaml
 from . import mf
 from .engine import Engine
 from .errors import FormatError, FuzzyError
@@ -149,10 +151,9 @@ def loads(text: str, path="<string>") -> Engine:
     """Build an engine from the text of a fuzzyacc engine file."""
     r = _Reader(path)
     try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        raise FormatError(path, mark.line + 1 if mark else None, "not valid YAML") from None
+        doc = load_yaml(text, path)
+    except BaseFormatError as err:  # the fuzzy layer's own error, for its callers
+        raise FormatError(err.path, err.line, err.message) from None
     if doc is None:
         r.fail("file", "is empty")
     doc = r.mapping(doc, "file", _TOP)

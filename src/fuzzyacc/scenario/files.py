@@ -35,27 +35,30 @@ from pathlib import Path
 from typing import Annotated, ClassVar, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, Field, model_validator
 
 from ..control.settings import POLICIES, PROFILES
 from ..errors import FormatError, FuzzyaccError, did_you_mean
 from ..figures import REFERENCE_KEYS
 from ..files import read_text
 from ..units import kmh_to_ms
-from ..validate import load_yaml, validate
+from ..validate import FROZEN, NonNegative, Positive, Real, load_yaml, validate
 from ..vehicle.fmu import FmuPlantSpec
 from .behaviour import accelerations, ramps
 from .cycles import CYCLES, drive_cycle
 from .scenario import OtherVehicle, Radar, Scenario
 
 SAFE_DISTANCE_POLICIES = POLICIES
-NonNegative = Annotated[float, Field(ge=0)]
-Positive = Annotated[float, Field(gt=0)]
 PLANT_STEP_S = 0.004  # control periods must be whole multiples of the plant's step
 
 
+#: the fastest a vehicle of a scenario may go (km/h): road vehicles, with room to spare
+MAX_SPEED_KMH = 400.0
+Speed = Annotated[Real, Field(ge=0, le=MAX_SPEED_KMH)]
+
+
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = FROZEN
 
 
 class PlantFmu(_Strict):
@@ -64,22 +67,22 @@ class PlantFmu(_Strict):
     fmu: str  # relative to this file
     inputs: dict[str, str]
     outputs: dict[str, str]
-    parameters: dict[str, float] = {}
+    parameters: dict[str, Real] = {}
     start_speed: str | None = None  # its parameter that takes the host's start speed
 
 
 class Host(_Strict):
-    speed_kmh: NonNegative
-    set_speed_kmh: Positive
+    speed_kmh: Speed
+    set_speed_kmh: Annotated[Speed, Field(gt=0)]
     policy: Literal[POLICIES] = "constant-time-gap"
-    time_gap_s: Annotated[float, Field(ge=0.5, le=5)] | None = None  # the policy's otherwise
+    time_gap_s: Annotated[Real, Field(ge=0.5, le=5)] | None = None  # the policy's otherwise
     profile: Literal[PROFILES] | None = None  # saturation; the run's otherwise
     # a vehicle file (relative to this file), a built-in name, or a plant FMU
     vehicle: str | PlantFmu | None = None
 
 
 class Run(_Strict):
-    control_rate_hz: Annotated[float, Field(gt=0, le=250)] = 50.0
+    control_rate_hz: Annotated[Real, Field(gt=0, le=250)] = 50.0
     seed: Annotated[int, Field(ge=0, lt=2**53)] = 0
 
     @model_validator(mode="after")
@@ -108,13 +111,13 @@ class _Knots(_Strict):
 class Grade(_Knots):
     AXES = ("x_m", "pct")
     x_m: list[NonNegative] = Field(min_length=1)
-    pct: list[Annotated[float, Field(ge=-30, le=30)]] = Field(min_length=1)
+    pct: list[Annotated[Real, Field(ge=-30, le=30)]] = Field(min_length=1)
 
 
 class Road(_Strict):
-    grade_pct: Annotated[float, Field(ge=-30, le=30)] | None = None
+    grade_pct: Annotated[Real, Field(ge=-30, le=30)] | None = None
     grade: Grade | None = None
-    adhesion: Annotated[float, Field(gt=0, le=1.5)] = 1.0  # factor on the dry-road friction
+    adhesion: Annotated[Real, Field(gt=0, le=1.5)] = 1.0  # factor on the dry-road friction
 
     @model_validator(mode="after")
     def _one_grade(self):
@@ -124,11 +127,11 @@ class Road(_Strict):
 
 
 class RadarSpec(_Strict):
-    range_m: Annotated[float, Field(gt=0, le=500)] = 150.0
+    range_m: Annotated[Real, Field(gt=0, le=500)] = 150.0
     range_noise_m: NonNegative = 0.0
     rate_noise_ms: NonNegative = 0.0
-    dropout: Annotated[float, Field(ge=0, lt=1)] = 0.0
-    latency_s: Annotated[float, Field(ge=0, le=2)] = 0.0
+    dropout: Annotated[Real, Field(ge=0, lt=1)] = 0.0
+    latency_s: Annotated[Real, Field(ge=0, le=2)] = 0.0
 
 
 def _knots_check(t, v, tn, vn):
@@ -143,13 +146,13 @@ def _knots_check(t, v, tn, vn):
 class Profile(_Knots):
     AXES = ("t_s", "speed_kmh")
     t_s: list[NonNegative] = Field(min_length=1)
-    speed_kmh: list[NonNegative] = Field(min_length=1)
+    speed_kmh: list[Speed] = Field(min_length=1)
 
 
 class AccelProfile(_Knots):
     AXES = ("t_s", "accel_ms2")
     t_s: list[NonNegative] = Field(min_length=1)
-    accel_ms2: list[Annotated[float, Field(ge=-12, le=6)]] = Field(min_length=1)
+    accel_ms2: list[Annotated[Real, Field(ge=-12, le=6)]] = Field(min_length=1)
 
 
 class Cycle(_Strict):
@@ -165,8 +168,8 @@ class TraceSpec(_Strict):
 
 
 class SpeedChange(_Strict):
-    rate_ms2: Annotated[float, Field(gt=0, le=12)]
-    to_kmh: NonNegative
+    rate_ms2: Annotated[Real, Field(gt=0, le=12)]
+    to_kmh: Speed
 
 
 class CutIn(_Strict):
@@ -191,7 +194,7 @@ class Event(_Strict):
 class VehicleSpec(_Strict):
     name: str = ""
     gap_m: Positive | Literal["safe"] | None = None  # when first in lane
-    speed_kmh: NonNegative | None = None  # at the start (profiles give their own)
+    speed_kmh: Speed | None = None  # at the start (profiles give their own)
     in_lane_s: tuple[NonNegative, NonNegative | None] | None = None
     profile: Profile | None = None
     accel_profile: AccelProfile | None = None
@@ -224,13 +227,13 @@ class VehicleSpec(_Strict):
 class Reference(_Strict):
     source: str
     figure: Annotated[int, Field(gt=0)] | None = None  # the source's figure number
-    figures: dict[Literal[REFERENCE_KEYS], float]
+    figures: dict[Literal[REFERENCE_KEYS], Real]
 
 
 class ScenarioFile(_Strict):
     name: str | None = None
     description: str = ""
-    duration_s: Annotated[float, Field(gt=0, le=3600)]
+    duration_s: Annotated[Real, Field(gt=0, le=3600)]
     beyond_authority: bool = False
     run: Run = Run()
     host: Host

@@ -23,7 +23,15 @@ def resolve(spec: str, seed: int | None = None) -> list:
         files = sorted(path.glob("*.yaml")) + sorted(path.glob("*.yml"))
         if not files:
             raise FormatError(spec, None, "a folder without scenario files (.yaml)")
-        return [load_scenario_file(f, seed) for f in files]
+        pairs = [load_scenario_file(f, seed) for f in files]
+        first: dict[str, Path] = {}
+        for f, (scenario, _) in zip(files, pairs, strict=True):
+            if scenario.name in first:
+                other = first[scenario.name].name
+                message = f"name: {scenario.name!r} is also {other}'s; names are unique in a run"
+                raise FormatError(f, None, message)
+            first[scenario.name] = f
+        return pairs
     if path.suffix.lower() in (".yaml", ".yml") or path.exists():
         return [load_scenario_file(path, seed)]
     if spec in builtin_files():

@@ -26,13 +26,13 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, Field
 
 from ..control.registry import names, unknown
 from ..control.settings import DEFAULT_PROFILE, settings_from_mapping, shipped_mapping
 from ..errors import FormatError
 from ..files import read_text
-from ..validate import load_yaml, validate
+from ..validate import STRICT, Real, load_yaml, validate
 from .files import builtin_files, parse_scenario
 
 KINDS = ("scenario", "vehicle", "controller")
@@ -40,12 +40,12 @@ _STEP = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)((?:\[\d+\])*)")
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = STRICT
 
 
 class Range(_Strict):
-    min: float
-    max: float
+    min: Real
+    max: Real
 
 
 class Worst(_Strict):
@@ -60,7 +60,7 @@ class SweepFile(_Strict):
     samples: Annotated[int, Field(ge=1, le=10_000_000)] | None = None
     seed: Annotated[int, Field(ge=0)] = 0
     parameters: Annotated[
-        dict[str, Range | Annotated[list[float], Field(min_length=1)]], Field(min_length=1)
+        dict[str, Range | Annotated[list[Real], Field(min_length=1)]], Field(min_length=1)
     ]
     metrics: list[str] | None = None
     batch: Annotated[int, Field(ge=1, le=100_000)] = 512

@@ -128,6 +128,9 @@ def _read_rows(path, text: str, skip: int = 0):
     if not header:
         raise _error(path, "no header line", skip + 1)
     header = [h.strip() for h in header]
+    twice = sorted({h for h in header if header.count(h) > 1})
+    if twice:  # which of the two would be read is a guess
+        raise _error(path, f"column {twice[0]!r} given twice in the header", skip + 1)
     columns = {h: [] for h in header}
     for row in reader:
         if not row or all(not c.strip() for c in row):

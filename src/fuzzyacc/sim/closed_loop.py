@@ -25,6 +25,7 @@ from ..control.acc import loop_arrays
 from ..control.registry import controller_spec, make_controller
 from ..control.safe_distance import SafeDistance
 from ..control.settings import DEFAULT_PROFILE
+from ..errors import FuzzyaccError, SimulationError
 from ..scenario._kernels import (
     RD_DROPOUT,
     RD_LATENCY,
@@ -308,6 +309,10 @@ def simulate(
     import pandas as pd
 
     scenarios = list(scenarios)
+    names = [s.name for s in scenarios]
+    if len(set(names)) < len(names):
+        twice = sorted({n for n in names if names.count(n) > 1})
+        raise FuzzyaccError(f"scenario names are unique in a run: {', '.join(twice)} repeat")
     groups: dict[tuple, list[int]] = {}
     for i, s in enumerate(scenarios):
         key = (s.vehicle, s.profile or profile, s.control_dt or control_dt, s.plant_fmu)
@@ -353,6 +358,7 @@ def run_frame(s, t, rec, extra=None):
     import pandas as pd
 
     keep = t < s.duration - 1e-9
+    _check_finite(s.name, t[keep], rec[keep])
     data = {"scenario": s.name, "t": t[keep]}
     data.update({key: rec[keep, k] for k, key in enumerate(CHANNELS)})
     data.update({key: x[keep] for key, x in (extra or {}).items()})
@@ -362,6 +368,24 @@ def run_frame(s, t, rec, extra=None):
     frame["gear"] = frame["gear"].astype(int)
     frame["lead_id"] = frame["lead_id"].astype(int)
     return frame
+
+
+#: the host's motion and command, finite in every run that has a verdict (the others
+#: may be NaN: no lead, no gap, a plant FMU that reports no throttle)
+HOST_CHANNELS = ("speed", "acceleration", "a_des", "position")
+
+
+def _check_finite(name: str, t, rec) -> None:
+    """Raise :class:`SimulationError` where a host channel of ``rec`` is not finite: a run
+    with a NaN or an infinity has no verdict, safe or not."""
+    cols = [CHANNELS.index(c) for c in HOST_CHANNELS]
+    bad = ~np.isfinite(rec[:, cols])
+    if bad.any():
+        row, col = np.argwhere(bad)[0]
+        raise SimulationError(
+            f"scenario {name}: {HOST_CHANNELS[col]} is not finite from t = {t[row]:.3g} s; "
+            "the run has no verdict (its inputs lie outside what the models hold)"
+        )
 
 
 def car_of(spec: str | None) -> Vehicle:

@@ -19,7 +19,7 @@ import re
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, Field, model_validator
 
 from ..control.registry import controller_spec, names, unknown
 from ..control.settings import (
@@ -32,7 +32,7 @@ from ..control.settings import (
 )
 from ..errors import FormatError, did_you_mean
 from ..files import read_text
-from ..validate import load_yaml, validate
+from ..validate import STRICT, Real, load_yaml, validate
 
 #: what a candidate is scored on, per scenario (lower is better)
 OBJECTIVES = {
@@ -55,17 +55,17 @@ CONSTRAINTS = {
 }
 
 
+class _Strict(BaseModel):
+    model_config = STRICT
+
+
 #: a parameter that moves a peak of an engine's strong partition
 _PARTITION = re.compile(r"(cruise|following)\.partitions\.([A-Za-z_]\w*)\[\d+\]")
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-
 class Parameter(_Strict):
-    min: float
-    max: float
+    min: Real
+    max: Real
     log: bool = False
 
     @model_validator(mode="after")
@@ -90,7 +90,7 @@ class PlatoonSet(_Strict):
 
 class ScenarioSet(_Strict):
     scenarios: list[str] = []
-    longest_s: Annotated[float, Field(gt=0)] | None = None
+    longest_s: Annotated[Real, Field(gt=0)] | None = None
     random: list[RandomSet] = []
     platoons: list[PlatoonSet] = []
 
@@ -103,17 +103,17 @@ class ScenarioSet(_Strict):
 
 class Constraints(_Strict):
     keep: list[str] = list(CONSTRAINTS)
-    min_time_gap_s: Annotated[float, Field(ge=0)] = 0.8
-    cut_in_grace_s: Annotated[float, Field(ge=0)] = 3.0
-    set_speed_margin_kmh: Annotated[float, Field(ge=0)] = 1.0
-    penalty: Annotated[float, Field(gt=0)] = 10.0
+    min_time_gap_s: Annotated[Real, Field(ge=0)] = 0.8
+    cut_in_grace_s: Annotated[Real, Field(ge=0)] = 3.0
+    set_speed_margin_kmh: Annotated[Real, Field(ge=0)] = 1.0
+    penalty: Annotated[Real, Field(gt=0)] = 10.0
 
 
 class Optimizer(_Strict):
     method: Literal["cma"] = "cma"
     population: Annotated[int, Field(ge=2, le=4096)] = 16
     generations: Annotated[int, Field(ge=1, le=100_000)] = 20
-    sigma: Annotated[float, Field(gt=0, le=1)] = 0.25  # of each parameter's range
+    sigma: Annotated[Real, Field(gt=0, le=1)] = 0.25  # of each parameter's range
 
 
 class TuneFile(_Strict):
@@ -123,7 +123,7 @@ class TuneFile(_Strict):
     parameters: Annotated[dict[str, Parameter], Field(min_length=1)]
     train: ScenarioSet
     validation: ScenarioSet | None = None
-    objectives: Annotated[dict[str, Annotated[float, Field(gt=0)]], Field(min_length=1)]
+    objectives: Annotated[dict[str, Annotated[Real, Field(gt=0)]], Field(min_length=1)]
     constraints: Constraints = Constraints()
     optimizer: Optimizer = Optimizer()
     seed: Annotated[int, Field(ge=0)] = 0

@@ -13,25 +13,21 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, Field, model_validator
 
 from ..errors import FormatError, did_you_mean
 from ..files import read_text
-from ..validate import load_yaml, validate
-
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
-Fraction = Annotated[float, Field(ge=0, le=1)]
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+from ..validate import FROZEN, Fraction, NonNegative, Positive, Real, load_yaml, validate
 
 
 def _increasing(name: str, values: list[float], strict: bool = True) -> None:
     pairs = itertools.pairwise(values)
     if any((b <= a) if strict else (b < a) for a, b in pairs):
         raise ValueError(f"{name} must be {'strictly ' if strict else ''}increasing")
+
+
+class _Strict(BaseModel):
+    model_config = FROZEN
 
 
 class Body(_Strict):
@@ -50,7 +46,7 @@ class Body(_Strict):
 
 
 class Road(_Strict):
-    adhesion: Annotated[float, Field(gt=0, le=2)]
+    adhesion: Annotated[Real, Field(gt=0, le=2)]
     air_density: NonNegative
     gravity: Positive
 
@@ -58,14 +54,14 @@ class Road(_Strict):
 class Wheels(_Strict):
     rolling_radius: Positive
     spin_inertia: NonNegative
-    peak_slip: Annotated[float, Field(ge=0, lt=1)]
+    peak_slip: Annotated[Real, Field(ge=0, lt=1)]
 
 
 class Engine(_Strict):
     speed_rpm: list[Positive]
-    full_load: list[float]
+    full_load: list[Real]
     closed_throttle_rpm: list[NonNegative]
-    closed_throttle: list[Annotated[float, Field(le=0)]]
+    closed_throttle: list[Annotated[Real, Field(le=0)]]
     inertia: Positive
     torque_time_constant: Positive
     idle_rpm: Positive
@@ -97,7 +93,7 @@ class TorqueConverter(_Strict):
     capacity_factor: list[Positive]
     torque_ratio: list[Positive]
     lockup_gears: list[Annotated[int, Field(ge=1)]]
-    lockup_speed_ratio: Annotated[float, Field(gt=0, lt=1)]
+    lockup_speed_ratio: Annotated[Real, Field(gt=0, lt=1)]
     lockup_min_rpm: Positive
     lockup_release_rpm: Positive
     lockup_time: Positive
@@ -120,10 +116,10 @@ class TorqueConverter(_Strict):
 class Transmission(_Strict):
     ratios: list[Positive]
     inertias: list[NonNegative]
-    efficiencies: list[Annotated[float, Field(gt=0, le=1)]]
+    efficiencies: list[Annotated[Real, Field(gt=0, le=1)]]
     final_drive: Positive
     drag_torque: Annotated[list[NonNegative], Field(min_length=2, max_length=2)]
-    final_drive_efficiency: Annotated[float, Field(gt=0, le=1)]
+    final_drive_efficiency: Annotated[Real, Field(gt=0, le=1)]
     shift_time: Positive
     shift_torque_dip: Fraction
     min_time_between_shifts: NonNegative

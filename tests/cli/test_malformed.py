@@ -1,0 +1,152 @@
+"""Malformed files, of every kind a user hands the CLI, each answered the same way: exit
+status 2, one line naming the file and the field (or line), nothing on standard output,
+nothing written, in bounded time. Each entry is a mechanism, not a file: numbers that
+are not finite or not numbers, keys given twice, YAML that expands without bound or
+nests without end, speeds no vehicle has, names that repeat in a run."""
+
+from __future__ import annotations
+
+import time
+from importlib import resources
+
+import pytest
+
+from fuzzyacc.cli import main
+
+SCENARIO = "duration_s: 10\nhost: {speed_kmh: 50, set_speed_kmh: 60}\n"
+LEAD = SCENARIO + "lead: {gap_m: 40, speed_kmh: 40}\n"
+SETTINGS = "following:\n  base_gains: [0.25, 0.0015, 0.9]\n"
+SWEEP = "base: paper-fc-cutin\nsamples: 2\nparameters:\n  host.speed_kmh: {min: 60, max: 80}\n"
+_DATA = resources.files("fuzzyacc") / "data"
+VEHICLE = (_DATA / "vehicles" / "c-class-hatchback.yaml").read_text()
+ENGINE = (_DATA / "fuzzy" / "fc-paper.yaml").read_text()
+
+
+def _laughs(levels: int = 9) -> str:
+    """A dozen lines that expand to 9 ** levels values."""
+    out = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1]\n"
+    for k in range(1, levels + 1):
+        out += f"a{k}: &a{k} [" + ", ".join([f"*a{k - 1}"] * 9) + "]\n"
+    return out
+
+
+#: (file name, its text, the command with {f} for the file, what the one line says)
+# fmt: off
+CASES = [
+    # numbers that are not finite
+    ("nan-gain.yaml", SETTINGS.replace("0.25", ".nan"), "run paper --settings {f}",
+     "following.base_gains[0]: NaN is not accepted"),
+    ("inf-gain.yaml", SETTINGS.replace("0.25", ".inf"), "run paper --settings {f}",
+     "following.base_gains[0]: Input should be a finite number"),
+    ("nan-scale.yaml", "following:\n  output_scale: [.nan, 0.0, 0.3]\n",
+     "run paper --settings {f}", "following.output_scale[0]: NaN is not accepted"),
+    ("nan-limit.yaml", "following:\n  error_limits: [-4.0, .nan]\n",
+     "run paper --settings {f}", "following.error_limits[1]: NaN is not accepted"),
+    ("inf-filter.yaml", "following:\n  derivative_filter: .inf\n", "run paper --settings {f}",
+     "following.derivative_filter: Input should be a finite number"),
+    ("nan-host.yaml", SCENARIO.replace("50,", ".nan,"), "run {f}",
+     "host.speed_kmh: NaN is not accepted"),
+    ("inf-duration.yaml", SCENARIO.replace("10", ".inf"), "run {f}",
+     "duration_s: Input should be a finite number"),
+    ("nan-gap.yaml", LEAD.replace("gap_m: 40", "gap_m: .nan"), "run {f}",
+     "lead.gap_m: NaN is not accepted"),
+    ("nan-mass.yaml", VEHICLE.replace("  mass: ", "  mass: .nan #", 1),
+     "vehicle {f} --no-tracking", "body.mass: NaN is not accepted"),
+    ("inf-mass.yaml", VEHICLE.replace("  mass: ", "  mass: .inf #", 1),
+     "vehicle {f} --no-tracking", "body.mass: Input should be a finite number"),
+    ("nan-range.yaml", SWEEP.replace("max: 80", "max: .nan"), "sweep {f} --out {d}/s.parquet",
+     "parameters.host.speed_kmh.max: NaN is not accepted"),
+    ("inf-range.yaml", SWEEP.replace("max: 80", "max: .inf"), "sweep {f} --out {d}/s.parquet",
+     "Input should be a finite number"),
+    ("nan-engine.yaml", ENGINE.replace("range: [-3, 3]", "range: [-3, .nan]", 1),
+     "fuzzy eval {f} --input E2=0", "NaN is not accepted"),
+    # not numbers at all
+    ("true-filter.yaml", "following:\n  derivative_filter: true\n", "run paper --settings {f}",
+     "following.derivative_filter: Input should be a valid number, got True"),
+    ("text-gain.yaml", "following:\n  base_gains: ['0.25', 0.0015, 0.9]\n",
+     "run paper --settings {f}", "following.base_gains[0]: Input should be a valid number"),
+    ("true-duration.yaml", SCENARIO.replace("10", "true"), "run {f}",
+     "duration_s: Input should be a valid number, got True"),
+    ("binary-speed.yaml", SCENARIO.replace("50,", "!!binary NTA=,"), "run {f}",
+     "!!binary is not accepted"),
+    ("text-mass.yaml", VEHICLE.replace("  mass: ", "  mass: '1300' #", 1),
+     "vehicle {f} --no-tracking", "body.mass: Input should be a valid number"),
+    ("true-samples.yaml", SWEEP.replace("min: 60", "min: true"), "sweep {f} --out {d}/s.parquet",
+     "Input should be a valid number, got True"),
+    # keys given twice (YAML keeps the last in silence)
+    ("twice-scenario.yaml", SCENARIO + "duration_s: 20\n", "run {f}",
+     ":3: key 'duration_s' given twice"),
+    ("twice-settings.yaml", "following:\n  derivative_filter: 0.3\n  derivative_filter: 0.1\n",
+     "run paper --settings {f}", ":3: key 'derivative_filter' given twice"),
+    ("twice-sweep.yaml", SWEEP + "samples: 3\n", "sweep {f} --out {d}/s.parquet",
+     ":5: key 'samples' given twice"),
+    ("twice-vehicle.yaml", VEHICLE + "brakes: {}\n", "vehicle {f} --no-tracking",
+     "key 'brakes' given twice"),
+    ("twice-engine.yaml", ENGINE + "inputs: {}\n", "fuzzy eval {f} --input E2=0",
+     "key 'inputs' given twice"),
+    # documents that expand or nest without bound
+    ("laughs-scenario.yaml", _laughs() + SCENARIO, "run {f}",
+     "expands to more than 1,000,000 values"),
+    ("laughs-sweep.yaml", _laughs() + SWEEP, "sweep {f} --out {d}/s.parquet",
+     "expands to more than 1,000,000 values"),
+    ("laughs-settings.yaml", _laughs(), "run paper --settings {f}",
+     "expands to more than 1,000,000 values"),
+    ("laughs-engine.yaml", _laughs() + ENGINE, "fuzzy eval {f} --input E2=0",
+     "expands to more than 1,000,000 values"),
+    ("deep-scenario.yaml", "a: " + "[" * 20000 + "]" * 20000 + "\n" + SCENARIO, "run {f}",
+     "nested too deeply"),
+    ("deep-settings.yaml", "{a: " * 20000 + "1" + "}" * 20000 + "\n",
+     "run paper --settings {f}", "nested too deeply"),
+    # sizes a file sets, bounded before anything is allocated
+    ("big-table.yaml", "gain_table: 200000\n", "run paper --settings {f}",
+     "gain_table: Input should be less than or equal to 1001"),
+    ("fine-engine.yaml", ENGINE.replace("Kp: {range: [-3, 3], terms: *seven}",
+                                        "Kp: {range: [-3, 3], terms: *seven, resolution: 1e9}"),
+     "fuzzy eval {f} --input E2=0 --input Vr=0", "resolution must be 1 to 10,000,000"),
+    # a trace column given twice: which one is meant is a guess
+    ("twice.csv", "time,speed,speed\n0,1,2\n1,1,2\n", "replay {f}",
+     ":1: column 'speed' given twice"),
+    # speeds no road vehicle has
+    ("fast-host.yaml", SCENARIO.replace("50,", "1e308,"), "run {f}",
+     "host.speed_kmh: Input should be less than or equal to 400"),
+    ("fast-set.yaml", SCENARIO.replace("60}", "1e6}"), "run {f}",
+     "host.set_speed_kmh: Input should be less than or equal to 400"),
+    ("fast-lead.yaml", LEAD.replace("speed_kmh: 40", "speed_kmh: 5000"), "run {f}",
+     "lead.speed_kmh: Input should be less than or equal to 400"),
+]
+# fmt: on
+
+
+@pytest.mark.parametrize("name, text, command, message", CASES, ids=[c[0] for c in CASES])
+def test_a_malformed_file_gets_one_line(tmp_path, capsys, name, text, command, message):
+    path = tmp_path / name
+    path.write_text(text)
+    before = sorted(tmp_path.iterdir())
+    start = time.perf_counter()
+    try:
+        code = main(command.format(f=path, d=tmp_path).split())
+    except SystemExit as stop:
+        code = stop.code
+    spent = time.perf_counter() - start
+    out, err = capsys.readouterr()
+    assert code == 2, err
+    assert name in err and message in err, err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert out == ""
+    assert sorted(tmp_path.iterdir()) == before  # nothing written
+    assert spent < 5.0  # bounded: no expansion, no run
+
+
+def test_two_scenarios_of_one_name_in_a_folder_are_refused(tmp_path, capsys):
+    for name in ("a.yaml", "b.yaml"):
+        (tmp_path / name).write_text("name: same\n" + SCENARIO)
+    assert main(["run", str(tmp_path), "--json", str(tmp_path / "x.jsonl")]) == 2
+    err = capsys.readouterr().err
+    assert "b.yaml: name: 'same' is also a.yaml's; names are unique in a run" in err
+    assert not (tmp_path / "x.jsonl").exists()
+
+
+def test_the_corpus_covers_every_kind_of_file():
+    kinds = {c[2].split()[0] + (" --settings" if "--settings" in c[2] else "") for c in CASES}
+    assert kinds == {"run", "run --settings", "vehicle", "sweep", "fuzzy", "replay"}
+    assert len({c[0] for c in CASES}) == len(CASES)
