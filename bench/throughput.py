@@ -19,6 +19,12 @@ Last line: one JSON object with ``ours_vehicle_s_per_s`` (keyed by batch size),
 and ``peak_rss_mb`` (by batch size). Goals: over 5*10^4 vehicle-s/s, at least 3 times
 SUMO at 0.01 s, memory linear and under 2 GB at 100,000. Writes out/throughput.png.
 
+And what a sweep pays per sample, its runs and its scoring apart: 10,000 samples of
+``examples/sweep-lead-brake.yaml`` (40 s each) run by the sweep's own code
+(``metrics.sweep.run_batch``) in its batches, the wall time inside ``simulate`` and
+inside ``score`` summed: ``sweep_simulate_s``, ``sweep_score_s`` and
+``score_over_simulate`` (goal: under 1).
+
 Run as ``.venv/bin/python bench/throughput.py`` (``--quick``: batches up to 10,000).
 """
 
@@ -100,6 +106,47 @@ def side_by_side(rounds: int = ROUNDS) -> tuple[dict, float]:
     return {dt: max(runs) for dt, runs in sumo_runs.items()}, max(ours_runs)
 
 
+SWEEP = Path(__file__).parents[1] / "examples" / "sweep-lead-brake.yaml"
+SWEEP_SAMPLES = 10_000
+
+
+def sweep_cost(samples: int = SWEEP_SAMPLES) -> dict:
+    """Seconds spent simulating and scoring ``samples`` of :data:`SWEEP` by the sweep's
+    own code, each summed over its batches."""
+    import tempfile
+
+    import fuzzyacc.metrics.sweep as sweeps
+    from fuzzyacc.runner import plan
+    from fuzzyacc.scenario.sweep import load_sweep
+
+    spent = {"simulate": 0.0, "score": 0.0}
+
+    def timed(name, fn):
+        def wrapper(*args, **kwargs):
+            start = time.perf_counter()
+            out = fn(*args, **kwargs)
+            spent[name] += time.perf_counter() - start
+            return out
+
+        return wrapper
+
+    text = SWEEP.read_text().replace("samples: 200", f"samples: {samples}")
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / SWEEP.name
+        path.write_text(text)
+        sweep = load_sweep(path)
+    simulate, score = sweeps.simulate, sweeps.score
+    sweeps.simulate, sweeps.score = timed("simulate", simulate), timed("score", score)
+    try:
+        sweeps.run_batch(sweep, range(2))  # load the kernels
+        spent.update(simulate=0.0, score=0.0)
+        for rows in plan(len(sweep), sweep.spec.batch):
+            sweeps.run_batch(sweep, rows)
+    finally:
+        sweeps.simulate, sweeps.score = simulate, score
+    return spent
+
+
 def main(quick: bool) -> None:
     sizes = [n for n in BATCHES if not quick or n <= 10_000]
     sumo_rates, ours_10000 = side_by_side()
@@ -129,6 +176,11 @@ def main(quick: bool) -> None:
         met = rss["100000"] < GOAL_RSS_MB
         print(f"peak RSS at 100,000: {rss['100000']:.0f} MB (goal < {GOAL_RSS_MB:g}: "
               f"{'met' if met else 'missed'})")  # fmt: skip
+    cost = sweep_cost()
+    over = cost["score"] / cost["simulate"]
+    print(f"a sweep of {SWEEP_SAMPLES:,} samples ({SWEEP.name}): simulating "
+          f"{cost['simulate']:.1f} s, scoring {cost['score']:.1f} s, ratio {over:.2f} "
+          f"(goal < 1: {'met' if over < 1 else 'missed'})", flush=True)  # fmt: skip
     from fuzzyacc.report.throughput import throughput_figure
 
     fig = throughput_figure(rate, rss, sumo_rates, lengths, rates)
@@ -144,6 +196,10 @@ def main(quick: bool) -> None:
         "peak_rss_mb": rss,
         "by_length_s": lengths,
         "by_control_rate_hz": rates,
+        "sweep_samples": SWEEP_SAMPLES,
+        "sweep_simulate_s": cost["simulate"],
+        "sweep_score_s": cost["score"],
+        "score_over_simulate": over,
     }))  # fmt: skip
 
 

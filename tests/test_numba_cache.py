@@ -3,8 +3,12 @@ of what they import, and nothing else."""
 
 from __future__ import annotations
 
+import os
+import shutil
+import stat
 from pathlib import Path
 
+from fuzzyacc import _numba
 from fuzzyacc._numba import _source_hash, kernel_sources
 
 
@@ -66,3 +70,25 @@ def test_a_process_says_once_that_it_compiles():
     text = said.getvalue()
     assert text.count("\n") == 1 and "compiling the simulation kernels once" in text
     assert numba.config.CACHE_DIR in text
+
+
+def test_without_a_home_cache_the_fallback_is_private(tmp_path, monkeypatch):
+    """The index numba unpickles never sits where another user can write: a folder of
+    ours, 0700, in the temporary folder; a planted one (open to all, or a symlink) is
+    passed over for a fresh private folder."""
+    monkeypatch.setattr(_numba.tempfile, "gettempdir", lambda: str(tmp_path))
+    mine = _numba._fallback()
+    assert mine.parent == tmp_path / f"fuzzyacc-numba-{os.getuid()}"
+    assert stat.S_IMODE(mine.parent.stat().st_mode) == 0o700 and _numba._private(mine)
+    shutil.rmtree(mine.parent)
+    planted = tmp_path / f"fuzzyacc-numba-{os.getuid()}"
+    planted.mkdir()
+    planted.chmod(0o777)
+    got = _numba._fallback()
+    assert planted not in got.parents and _numba._private(got)
+    planted.rmdir()
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir(mode=0o700)
+    planted.symlink_to(elsewhere)
+    got = _numba._fallback()
+    assert elsewhere not in got.parents and planted not in got.parents and _numba._private(got)

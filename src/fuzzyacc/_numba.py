@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import os
 import re
+import stat
 import tempfile
 from pathlib import Path
 
@@ -80,13 +81,44 @@ def _cache_dir() -> Path:
     return base / "fuzzyacc-numba" / _source_hash()
 
 
+def _private(folder: Path) -> bool:
+    """Whether ``folder`` is a real folder of this user's that no one else may write (an
+    index numba unpickles must be ours alone)."""
+    try:
+        info = folder.lstat()
+    except OSError:
+        return False
+    owner = not hasattr(os, "getuid") or info.st_uid == os.getuid()
+    return stat.S_ISDIR(info.st_mode) and owner and not info.st_mode & 0o022
+
+
+def _fallback() -> Path:
+    """A cache of this user's own in the temporary folder (created 0700 and checked: a
+    shared temporary folder may hold one planted by another user), else a fresh private
+    one for this process alone."""
+    user = os.getuid() if hasattr(os, "getuid") else os.getlogin()
+    folder = Path(tempfile.gettempdir()) / f"fuzzyacc-numba-{user}"
+    try:
+        folder.mkdir(mode=0o700, exist_ok=True)
+    except OSError:
+        pass
+    if _private(folder):
+        target = folder / _source_hash()
+        try:
+            target.mkdir(mode=0o700, exist_ok=True)
+            if _private(target):
+                return target
+        except OSError:
+            pass
+    return Path(tempfile.mkdtemp(prefix="fuzzyacc-numba-"))
+
+
 def configure() -> None:
     target = _cache_dir()
     try:
         target.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        target = Path(tempfile.gettempdir()) / "fuzzyacc-numba" / _source_hash()
-        target.mkdir(parents=True, exist_ok=True)
+    except OSError:  # no home cache: never a folder others can write
+        target = _fallback()
     numba.config.CACHE_DIR = str(target)
 
 

@@ -25,7 +25,10 @@ def _client(args):
             return Client(args.scheduler, timeout="10s")
         except (OSError, TimeoutError, ValueError) as err:
             raise UserError(f"--scheduler: cannot reach {args.scheduler}: {err}") from None
-    cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, dashboard_address=None)
+    # listening on this machine only (docs/sweeps.md: trust)
+    cluster = LocalCluster(
+        n_workers=args.workers, threads_per_worker=1, dashboard_address=None, host="127.0.0.1"
+    )
     return Client(cluster)
 
 

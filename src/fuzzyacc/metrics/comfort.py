@@ -25,9 +25,11 @@ __all__ = ["DECEL_WINDOW", "TOLERANCE", "comfort_metrics"]
 KEYS = ("min_decel_2s", "max_jerk_over_limit", "iso_decel_ok", "iso_accel_ok", "iso_jerk_ok")
 
 
-def comfort_metrics(frame, profile) -> dict:
-    """The checks of the module doc for one run (columns ``t, speed, a_des``)."""
-    got, _ = B.of_frame(frame, iso=profile)
+def comfort_metrics(frame, profile, figures=None) -> dict:
+    """The checks of the module doc for one run (columns ``t, speed, a_des``);
+    ``figures``: the run's :func:`.batch.of_frame` against ``profile``, where the
+    caller has it already."""
+    got, _ = figures or B.of_frame(frame, iso=profile)
     out = picked(got, KEYS)
     out["iso_ok"] = out["iso_decel_ok"] and out["iso_accel_ok"] and out["iso_jerk_ok"]
     return out

@@ -70,8 +70,9 @@ def picked(figures: dict, keys) -> dict:
     return out
 
 
-def run_metrics(frame, set_speed: float) -> dict:
+def run_metrics(frame, set_speed: float, figures=None) -> dict:
     """The metrics of one scenario's rows (columns of :func:`fuzzyacc.sim.simulate`),
-    ``set_speed`` in m/s; values JSON-ready (None for undefined)."""
-    got, _ = B.of_frame(frame, set_speed)
+    ``set_speed`` in m/s; values JSON-ready (None for undefined). ``figures``: the
+    run's :func:`.batch.of_frame` where the caller has it already."""
+    got, _ = figures or B.of_frame(frame, set_speed)
     return picked(got, RUN_KEYS)

@@ -51,11 +51,12 @@ def spells(t, flag) -> list[float]:
     return [float(x) for x in np.asarray(t)[starts]]
 
 
-def safety_metrics(frame, decel_limit: float) -> dict:
+def safety_metrics(frame, decel_limit: float, figures=None) -> dict:
     """``time_gap_below_s``, ``max_required_decel``, ``takeover_request_s`` and
     ``takeover_requests`` of one run (columns ``t, speed, gap, lead_speed``);
-    ``decel_limit`` (m/s², positive) is what the ACC may command."""
-    got, need = B.of_frame(frame, decel_limit=decel_limit)
+    ``decel_limit`` (m/s², positive) is what the ACC may command; ``figures``: the
+    run's :func:`.batch.of_frame` with that limit, where the caller has it already."""
+    got, need = figures or B.of_frame(frame, decel_limit=decel_limit)
     starts = spells(frame["t"].to_numpy(dtype=float), need > decel_limit)
     return {
         "time_gap_below_s": float(got["time_gap_below_s"]),

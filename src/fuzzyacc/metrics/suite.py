@@ -19,6 +19,7 @@ import numpy as np
 from ..control.saturation import load_profiles
 from ..control.settings import DEFAULT_PROFILE
 from ..sim.closed_loop import simulate
+from . import batch as B
 from .comfort import comfort_metrics
 from .run import run_metrics
 from .safety import safety_metrics
@@ -39,10 +40,12 @@ def score(frame, scenario, profiles, default_profile: str) -> dict:
     ran = profiles[scenario.profile or default_profile]
     out = {"scenario": scenario.name, "profile": ran.name,
            "beyond_authority": scenario.beyond_authority}  # fmt: skip
-    out.update(run_metrics(frame, scenario.set_speed))
-    out.update(safety_metrics(frame, -ran.a_min))
-    out.update(comfort_metrics(frame, profiles["iso15622"]))
-    out.update(rms_errors(frame, scenario.set_speed))
+    # one compiled pass gives every figure: set speed, the limit ran and ISO's at once
+    figures = B.of_frame(frame, scenario.set_speed, -ran.a_min, profiles["iso15622"])
+    out.update(run_metrics(frame, scenario.set_speed, figures))
+    out.update(safety_metrics(frame, -ran.a_min, figures))
+    out.update(comfort_metrics(frame, profiles["iso15622"], figures))
+    out.update(rms_errors(frame, scenario.set_speed, figures))
     t = frame["t"].to_numpy(dtype=float)
     if scenario.has_lead:  # after a cut-in or from the start: the gap to the safe distance
         settle = spacing_tracking(t, frame["gap"], frame["d_safe"])

@@ -62,12 +62,13 @@ def spacing_tracking(t, gap, d_safe) -> dict:
     return {"settling_time_s": settling_time(t[seen], err, band), "overshoot": overshoot(err, band)}
 
 
-def rms_errors(frame, set_speed: float) -> dict:
+def rms_errors(frame, set_speed: float, figures=None) -> dict:
     """``rms_spacing_error_m``: RMS of gap - safe distance while a vehicle is in lane;
     ``rms_speed_error_kmh``: RMS of speed - set speed while none is (cruise). None where
-    the run has no such time."""
+    the run has no such time; ``figures``: the run's :func:`.batch.of_frame`, where
+    the caller has it already."""
     from . import batch as B
     from .run import picked
 
-    got, _ = B.of_frame(frame, set_speed)
+    got, _ = figures or B.of_frame(frame, set_speed)
     return picked(got, ("rms_spacing_error_m", "rms_speed_error_kmh"))
