@@ -1,12 +1,15 @@
-"""Files written whole or not at all, without following what is planted beside them."""
+"""Files written whole or not at all, without following what is planted beside them;
+outputs one run at a time."""
 
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 
 import pytest
 
-from fuzzyacc.atomic import atomic_path, write_text
+from fuzzyacc.atomic import Busy, atomic_path, output_lock, write_text
 
 
 def test_written_whole_with_nothing_left_beside(tmp_path):
@@ -39,3 +42,22 @@ def test_a_symlink_under_the_name_is_replaced_not_written_through(tmp_path):
     write_text(link, "new")
     assert precious.read_text() == "keep"
     assert not link.is_symlink() and link.read_text() == "new"
+
+
+def test_a_second_run_onto_a_locked_output_is_refused_and_the_lock_goes(tmp_path):
+    out = tmp_path / "results.parquet"
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys, time\nfrom fuzzyacc.atomic import output_lock\n"
+         f"with output_lock({str(out)!r}):\n    print('held', flush=True)\n    time.sleep(60)"],
+        stdout=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(Busy, match="another fuzzyacc run is writing it"), output_lock(out):
+            pass
+    finally:
+        holder.kill()
+        holder.wait()
+    with output_lock(out):  # a killed holder blocks no one
+        assert (tmp_path / "results.parquet.lock").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == []

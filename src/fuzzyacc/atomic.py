@@ -15,6 +15,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from .errors import FuzzyaccError
+
 
 def _fresh(path: Path) -> Path:
     """A new empty file beside ``path``, its name ending as ``path``'s (a writer that
@@ -53,3 +55,37 @@ def write_parquet(frame, path) -> None:
     """Write a pandas DataFrame to ``path`` as Parquet, whole or not at all."""
     with atomic_path(path) as tmp:
         frame.to_parquet(tmp, index=False)
+
+
+class Busy(FuzzyaccError):
+    """An output another fuzzyacc process is writing."""
+
+
+@contextmanager
+def output_lock(path) -> Iterator[None]:
+    """Hold ``path``'s lock (``NAME.lock`` beside it) for the block: a second sweep or
+    tune onto the same output would delete or overwrite the first's parts. The lock
+    is the operating system's (``flock``): it goes with the process that held it, so a
+    killed run blocks no one after it (its file is left, and taken over). Where there
+    is no ``flock`` (not POSIX), no lock."""
+    try:
+        import fcntl
+    except ImportError:
+        yield
+        return
+    path = Path(path)
+    lock = path.with_name(path.name + ".lock")
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise Busy(f"{path}: another fuzzyacc run is writing it; wait for it to end "
+                       "or write elsewhere") from None  # fmt: skip
+        try:
+            yield
+        finally:
+            lock.unlink(missing_ok=True)  # still held: no other run took it meanwhile
+    finally:
+        os.close(fd)

@@ -16,7 +16,7 @@ import json
 import shutil
 from pathlib import Path
 
-from .atomic import write_parquet, write_text
+from .atomic import output_lock, write_parquet, write_text
 from .errors import FuzzyaccError, require
 from .metrics.sweep import check_metrics, run_batch
 
@@ -65,12 +65,18 @@ def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
     the results DataFrame. ``client``: a ``dask.distributed.Client`` to send the
     batches to (None: this process). ``progress(done, total)`` after each batch, in
     samples (as :func:`fuzzyacc.metrics.suite.run_suite` calls it)."""
-    import pandas as pd
 
     require("pyarrow", "scale", "a sweep (its results are Parquet)")
     check_metrics(sweep)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
+    with output_lock(out):
+        return _run_sweep(sweep, out, resume, client, progress)
+
+
+def _run_sweep(sweep, out: Path, resume: bool, client, progress):
+    import pandas as pd
+
     parts, batches, done = _prepare(sweep, out, resume)
     todo = [k for k in range(len(batches)) if k not in done]
     total = len(sweep)

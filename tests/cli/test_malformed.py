@@ -16,7 +16,9 @@ from fuzzyacc.cli import main
 SCENARIO = "duration_s: 10\nhost: {speed_kmh: 50, set_speed_kmh: 60}\n"
 LEAD = SCENARIO + "lead: {gap_m: 40, speed_kmh: 40}\n"
 SETTINGS = "following:\n  base_gains: [0.25, 0.0015, 0.9]\n"
-SWEEP = "base: paper-fc-cutin\nsamples: 2\nparameters:\n  host.speed_kmh: {min: 60, max: 80}\n"
+SWEEP = (
+    "base: paper-fc-cutin\nsamples: 2\nparameters:\n  scenario.host.speed_kmh: {min: 60, max: 80}\n"
+)
 _DATA = resources.files("fuzzyacc") / "data"
 VEHICLE = (_DATA / "vehicles" / "c-class-hatchback.yaml").read_text()
 ENGINE = (_DATA / "fuzzy" / "fc-paper.yaml").read_text()
@@ -55,7 +57,7 @@ CASES = [
     ("inf-mass.yaml", VEHICLE.replace("  mass: ", "  mass: .inf #", 1),
      "vehicle {f} --no-tracking", "body.mass: Input should be a finite number"),
     ("nan-range.yaml", SWEEP.replace("max: 80", "max: .nan"), "sweep {f} --out {d}/s.parquet",
-     "parameters.host.speed_kmh.max: NaN is not accepted"),
+     "parameters.scenario.host.speed_kmh.max: NaN is not accepted"),
     ("inf-range.yaml", SWEEP.replace("max: 80", "max: .inf"), "sweep {f} --out {d}/s.parquet",
      "Input should be a finite number"),
     ("nan-engine.yaml", ENGINE.replace("range: [-3, 3]", "range: [-3, .nan]", 1),
@@ -106,6 +108,22 @@ CASES = [
     # a trace column given twice: which one is meant is a guess
     ("twice.csv", "time,speed,speed\n0,1,2\n1,1,2\n", "replay {f}",
      ":1: column 'speed' given twice"),
+    # files named inside a file: beside it or below it, never elsewhere
+    ("abs-vehicle.yaml", SCENARIO.replace("60}", "60, vehicle: /etc/passwd}"), "run {f}",
+     "host.vehicle: an absolute path"),
+    ("up-vehicle.yaml", SCENARIO.replace("60}", "60, vehicle: ../../../../../etc/passwd}"),
+     "run {f}", "host.vehicle: '../../../../../etc/passwd' leads outside"),
+    ("abs-trace.yaml", SCENARIO + "lead: {gap_m: 30, trace: /etc/passwd}\n", "run {f}",
+     "lead.trace: an absolute path"),
+    ("abs-base.yaml", SWEEP.replace("base: paper-fc-cutin", "base: /etc/passwd"),
+     "sweep {f} --out {d}/s.parquet", "base: an absolute path"),
+    ("up-base.yaml", SWEEP.replace("base: paper-fc-cutin", "base: ../../../../../etc/passwd"),
+     "sweep {f} --out {d}/s.parquet", "leads outside this file's folder"),
+    ("abs-engine.yaml", "following:\n  engine: /etc/fc.fll\n", "run paper --settings {f}",
+     "following.engine: an absolute path"),
+    # a scenario's name names its figure files
+    ("up-name.yaml", "name: ../../escaped\n" + SCENARIO, "run {f} --out {d}/out",
+     "name: a name may not start with a dot or hold a folder separator"),
     # speeds no road vehicle has
     ("fast-host.yaml", SCENARIO.replace("50,", "1e308,"), "run {f}",
      "host.speed_kmh: Input should be less than or equal to 400"),

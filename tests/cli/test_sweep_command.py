@@ -78,6 +78,30 @@ def test_killed_mid_run_it_resumes_to_the_same_results(tmp_path):
     pd.testing.assert_frame_equal(pd.read_parquet(out), whole)
 
 
+def test_interrupted_it_says_so_in_one_line_and_a_second_sweep_is_refused(tmp_path):
+    """Ctrl-C: one line that says how to go on, status 130; while one sweep writes an
+    output, a second onto it is refused (it would delete the first's parts)."""
+    path = _sweep_file(tmp_path, n=40, batch=2)
+    out, parts = tmp_path / "r.parquet", tmp_path / "r.parquet.parts"
+    command = [sys.executable, "-m", "fuzzyacc", "sweep", str(path), "--out", str(out)]
+    proc = subprocess.Popen(command, env={**os.environ, "CI": "1"}, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+    deadline = time.monotonic() + 120
+    while not list(parts.glob("part-*.parquet")) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    second = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert second.returncode == 2
+    assert (
+        second.stderr == f"fuzzyacc: error: {out}: another fuzzyacc run is writing it; wait "
+        "for it to end or write elsewhere\n"
+    )
+    assert proc.returncode == 130
+    assert err.splitlines()[-1] == "fuzzyacc: interrupted; go on with --resume"
+    assert "Traceback" not in err and not out.exists()
+
+
 def test_resume_refuses_a_changed_sweep(tmp_path, capsys):
     path = _sweep_file(tmp_path, n=4, batch=2)
     out = tmp_path / "r.parquet"

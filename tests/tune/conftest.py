@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -16,7 +17,7 @@ parameters:
 train:
   scenarios: [cut-in-short-slower, lead-brake-2ms2]
   random:
-    - {{sweep: {examples}/tune/cut-ins.yaml, samples: 2, seed: 1}}
+    - {{sweep: tune/cut-ins.yaml, samples: 2, seed: 1}}
 validation:
   scenarios: [approach-slower-100-to-60]
 objectives: {{itae_spacing: 1.0, rms_jerk: 1.0}}
@@ -26,12 +27,20 @@ seed: 3
 
 
 @pytest.fixture
-def small_tune(tmp_path):
+def tune_examples(tmp_path) -> Path:
+    """The example sweeps copied into ``tmp_path/tune``: a tune file names files beside
+    it or below it."""
+    shutil.copytree(EXAMPLES / "tune", tmp_path / "tune")
+    return tmp_path
+
+
+@pytest.fixture
+def small_tune(tmp_path, tune_examples):
     """A tune file of a few candidates on a few scenarios (``generations`` to choose)."""
 
     def make(generations: int = 3, name: str = "small.yaml") -> Path:
         path = tmp_path / name
-        path.write_text(SMALL.format(examples=EXAMPLES, generations=generations))
+        path.write_text(SMALL.format(generations=generations))
         return path
 
     return make

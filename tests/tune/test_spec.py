@@ -77,7 +77,7 @@ def test_a_sweep_that_varies_the_controller_is_refused(small_tune, tmp_path):
     sweep.write_text("base: cut-in-short-slower\nsamples: 2\nparameters:\n"
                      "  controller.floor_jerk: {min: 2, max: 3}\n")  # fmt: skip
     path = small_tune()
-    path.write_text(path.read_text().replace(f"{EXAMPLES}/tune/cut-ins.yaml", str(sweep)))
+    path.write_text(path.read_text().replace("tune/cut-ins.yaml", sweep.name))
     from fuzzyacc.tune.study import Tuner
 
     with pytest.raises(FormatError, match="vary only scenario fields"):

@@ -107,22 +107,22 @@ def test_resume_refuses_when_what_the_tune_runs_changed(small_tune, tmp_path, ca
     assert "the tune file or what it runs changed" in capsys.readouterr().err
 
 
-def test_the_search_finds_a_better_controller_than_a_sluggish_start(tmp_path):
+def test_the_search_finds_a_better_controller_than_a_sluggish_start(tmp_path, tune_examples):
     """A start with a tenth of the shipped spacing gain: the tuner must cut the spacing
     error's ITAE on its training set by at least a third, keeping every constraint the
     start keeps."""
     (tmp_path / "sluggish.yaml").write_text(
         "following: {base_gains: [0.008, 0.0002, 0.3312]}\n")  # fmt: skip
-    (tmp_path / "tune.yaml").write_text(f"""\
+    (tmp_path / "tune.yaml").write_text("""\
 controller: fuzzy-pid
 settings: sluggish.yaml
 parameters:
-  following.base_gains[0]: {{min: 0.004, max: 0.3, log: true}}
+  following.base_gains[0]: {min: 0.004, max: 0.3, log: true}
 train:
   scenarios: [approach-slower-100-to-60, follow-80kmh-1.5s]
-  random: [{{sweep: {EXAMPLES}/tune/approaches.yaml, samples: 2, seed: 4}}]
-objectives: {{itae_spacing: 1.0}}
-optimizer: {{population: 6, generations: 6, sigma: 0.3}}
+  random: [{sweep: tune/approaches.yaml, samples: 2, seed: 4}]
+objectives: {itae_spacing: 1.0}
+optimizer: {population: 6, generations: 6, sigma: 0.3}
 seed: 2
 """)
     study = run_tune(tmp_path / "tune.yaml", tmp_path / "out")

@@ -62,7 +62,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"fuzzyacc: error: {_os_error(err)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("fuzzyacc: interrupted", file=sys.stderr)
+        again = "; go on with --resume" if hasattr(args, "resume") else ""
+        print(f"fuzzyacc: interrupted{again}", file=sys.stderr)
         return 130
     except Exception as err:  # a bug: one line, the traceback behind --debug
         if args.debug:

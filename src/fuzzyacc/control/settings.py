@@ -20,7 +20,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, Field, model_validator
 
 from ..errors import FormatError
-from ..files import read_text
+from ..files import confined, read_text
 from ..validate import (
     FROZEN,
     Limit,
@@ -166,7 +166,10 @@ class ACCSettings(_Strict):
         spec = getattr(self, which).engine
         if Path(spec).suffix.lower() not in (".yaml", ".yml", ".fll", ".fis"):
             return None
-        return (Path(self.source).parent if self.source != _SHIPPED else Path(".")) / spec
+        folder = Path(self.source).parent if self.source != _SHIPPED else None
+        where = self.source if self.source != _SHIPPED else spec
+        found = confined(spec, folder, where, f"{which}.engine")
+        return found or (folder or Path(".")) / spec  # (missing: the reader says so)
 
     def engine(self, which: str):
         """The fuzzy engine of ``cruise`` or ``following``."""
@@ -270,7 +273,10 @@ def settings_from_mapping(data: dict, where) -> ACCSettings:
     """Settings from a mapping (whole or in part) merged over the shipped ones;
     ``where`` names it in errors and becomes the settings' ``source``."""
     whole = merged(_shipped_data(), data) | {"source": str(where)}
-    return validate(ACCSettings, whole, where, "settings")
+    settings = validate(ACCSettings, whole, where, "settings")
+    for which in ("cruise", "following"):  # an engine file's path, checked before a run
+        settings.engine_path(which)
+    return settings
 
 
 def shipped_mapping() -> dict:

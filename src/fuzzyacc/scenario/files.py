@@ -35,12 +35,12 @@ from pathlib import Path
 from typing import Annotated, ClassVar, Literal
 
 import numpy as np
-from pydantic import BaseModel, Field, model_validator
+from pydantic import AfterValidator, BaseModel, Field, model_validator
 
 from ..control.settings import POLICIES, PROFILES
 from ..errors import FormatError, FuzzyaccError, did_you_mean
 from ..figures import REFERENCE_KEYS
-from ..files import read_text
+from ..files import confined, read_text
 from ..units import kmh_to_ms
 from ..validate import FROZEN, NonNegative, Positive, Real, load_yaml, validate
 from ..vehicle.fmu import FmuPlantSpec
@@ -52,6 +52,15 @@ SAFE_DISTANCE_POLICIES = POLICIES
 PLANT_STEP_S = 0.004  # control periods must be whole multiples of the plant's step
 
 
+def _run_name(name: str) -> str:
+    if name.startswith(".") or any(c in name for c in "/\\") or not name.isprintable():
+        raise ValueError("a name may not start with a dot or hold a folder separator or a "
+                         "control character: it names the run's figure files")  # fmt: skip
+    return name
+
+
+#: a scenario's name, which names its figure files too
+RunName = Annotated[str, Field(min_length=1, max_length=200), AfterValidator(_run_name)]
 #: the fastest a vehicle of a scenario may go (km/h): road vehicles, with room to spare
 MAX_SPEED_KMH = 400.0
 Speed = Annotated[Real, Field(ge=0, le=MAX_SPEED_KMH)]
@@ -231,7 +240,7 @@ class Reference(_Strict):
 
 
 class ScenarioFile(_Strict):
-    name: str | None = None
+    name: RunName | None = None
     description: str = ""
     duration_s: Annotated[Real, Field(gt=0, le=3600)]
     beyond_authority: bool = False
@@ -325,7 +334,7 @@ def _behaviour(v: VehicleSpec, duration: float, base: Path | None, where, at: st
         return list(t[keep] - cycle.start_s), list(speed[keep])
     if v.trace:
         try:
-            return _trace_knots(v.trace, base)
+            return _trace_knots(v.trace, base, where, f"{at}.trace")
         except FormatError as err:  # the trace's own error, placed in this file
             raise FormatError(where, None, f"{at}.trace: {err}") from None
     changes = [
@@ -340,13 +349,11 @@ def _behaviour(v: VehicleSpec, duration: float, base: Path | None, where, at: st
     return ramps(v0, changes)
 
 
-def _trace_knots(spec, base):
+def _trace_knots(spec, base, where, field: str):
     from .recorded import resolve_traces
 
     spec = TraceSpec(file=spec) if isinstance(spec, str) else spec
-    path = Path(spec.file)
-    if base is not None and not path.is_absolute() and (base / path).exists():
-        path = base / path
+    path = confined(spec.file, base, where, field) or spec.file  # else a bundled name
     options = {k: getattr(spec, k) for k in ("time", "speed", "speed_unit") if getattr(spec, k)}
     trace = resolve_traces(str(path), **options)[0]
     return [float(x) for x in trace.t], [float(x) for x in trace.speeds[0]]
@@ -384,8 +391,8 @@ def _vehicle(spec: str):
 
 def _plant_fmu(spec: PlantFmu, base: Path | None, where) -> FmuPlantSpec:
     """The host's plant FMU, its file found and its mapping checked against it."""
-    path = Path(spec.fmu) if base is None else base / spec.fmu
-    if not path.is_file():
+    path = confined(spec.fmu, base, where, "host.vehicle.fmu")
+    if path is None or not path.is_file():
         raise FormatError(where, None, f"host.vehicle.fmu: no such file {spec.fmu}")
     plant = FmuPlantSpec(str(path), tuple(spec.inputs.items()), tuple(spec.outputs.items()),
                          tuple(spec.parameters.items()), spec.start_speed)  # fmt: skip
@@ -418,8 +425,8 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
     if isinstance(vehicle, PlantFmu):
         plant_fmu, vehicle = _plant_fmu(vehicle, base, where), None
     if vehicle is not None:
-        if base is not None and (base / vehicle).exists():
-            vehicle = str(base / vehicle)
+        found = confined(vehicle, base, where, "host.vehicle")
+        vehicle = str(found) if found is not None else vehicle  # else a built-in name
         try:
             _vehicle(vehicle)
         except FormatError as err:

@@ -31,7 +31,7 @@ from pydantic import BaseModel, Field
 from ..control.registry import names, unknown
 from ..control.settings import DEFAULT_PROFILE, settings_from_mapping, shipped_mapping
 from ..errors import FormatError
-from ..files import read_text
+from ..files import confined, read_text
 from ..validate import STRICT, Real, load_yaml, validate
 from .files import builtin_files, parse_scenario
 
@@ -200,9 +200,10 @@ def _check_ends(sweep: Sweep) -> None:
 
 def _base(spec: str, where, base_dir: Path | None):
     """The base scenario's name, mapping and folder (files it names are relative to)."""
-    candidate = base_dir / spec if base_dir is not None else Path(spec)
-    if candidate.suffix.lower() in (".yaml", ".yml") or candidate.exists():
-        if not candidate.is_file():
+    found = confined(spec, base_dir, where, "base")
+    candidate = found or Path(spec)
+    if candidate.suffix.lower() in (".yaml", ".yml") or found is not None:
+        if found is None or not found.is_file():
             raise FormatError(where, None, f"base: no such scenario file {spec!r}")
         return candidate.stem, load_yaml(read_text(candidate), candidate), candidate.parent
     files = builtin_files()
@@ -217,7 +218,7 @@ def _vehicle_data(spec, folder: Path | None, where) -> dict:
     from importlib import resources
 
     name = spec or "c-class-hatchback"
-    path = folder / name if folder is not None and spec else Path(name)
+    path = (confined(name, folder, where, "base: host.vehicle") if spec else None) or Path(name)
     if path.suffix.lower() in (".yaml", ".yml") and path.is_file():
         return load_yaml(read_text(path), path)
     res = resources.files("fuzzyacc") / "data" / "vehicles" / f"{name}.yaml"

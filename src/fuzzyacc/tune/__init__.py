@@ -10,6 +10,7 @@ candidates in one batch of the compiled loop (``fuzzyacc tune``).
 
 from __future__ import annotations
 
+from ..atomic import output_lock
 from .save import save
 from .spec import CONSTRAINTS, OBJECTIVES, load_tune
 from .study import Study, TuneError, Tuner
@@ -19,8 +20,9 @@ def run_tune(path, out, resume: bool = False, progress=None) -> Study:
     """Run the tune file ``path`` into the folder ``out`` (``resume``: go on from its
     checkpoint); returns the :class:`Study` and writes its files."""
     tune = load_tune(path)
-    study = Tuner(tune, out, progress).run(resume)
-    save(study, tune, out)
+    with output_lock(out):
+        study = Tuner(tune, out, progress).run(resume)
+        save(study, tune, out)
     return study
 
 

@@ -18,6 +18,7 @@ import numpy as np
 from ..control.saturation import load_profiles
 from ..control.settings import shipped_settings
 from ..errors import FormatError
+from ..files import confined
 from ..metrics.suite import by_length
 from ..scenario.library import resolve
 from ..scenario.sweep import fields_of, load_sweep, samples
@@ -31,11 +32,12 @@ def scenario_set(spec, folder: Path, where, label: str) -> list:
     file), then each random set's draws, without those longer than ``longest_s``;
     names made unique."""
     out = []
-    for name in spec.scenarios:
-        local = folder / name
-        out += [s for s, _ in resolve(str(local) if local.exists() else name)]
+    for k, name in enumerate(spec.scenarios):
+        local = confined(name, folder, where, f"{label}.scenarios[{k}]")
+        out += [s for s, _ in resolve(str(local) if local is not None else name)]
     for k, r in enumerate(spec.random):
-        sweep = load_sweep(folder / r.sweep)
+        local = confined(r.sweep, folder, where, f"{label}.random[{k}].sweep")
+        sweep = load_sweep(local or folder / r.sweep)
         fields = [f for p in sweep.parameters for f in fields_of(p)]
         varied = [f for f in fields if not f.startswith("scenario.")]
         if varied:
@@ -65,7 +67,7 @@ def scenario_set(spec, folder: Path, where, label: str) -> list:
 PLATOON_FIGURES = ("string_l2", VIOLATION + "platoon")
 
 
-def platoon_set(spec, folder: Path) -> list[tuple[str, list]]:
+def platoon_set(spec, folder: Path, where) -> list[tuple[str, list]]:
     """``(name, rows)`` of each platoon a tune file's set names: its cars behind the
     recorded head (:func:`fuzzyacc.sim.platoon.platoon_rows`), starting as the recorded
     followers did."""
@@ -73,9 +75,9 @@ def platoon_set(spec, folder: Path) -> list[tuple[str, list]]:
     from ..sim.platoon import platoon_rows, trace_starts
 
     out = []
-    for p in spec.platoons:
-        local = folder / p.trace
-        trace = resolve_platoon(str(local) if local.exists() else p.trace)
+    for k, p in enumerate(spec.platoons):
+        local = confined(p.trace, folder, where, f"platoons[{k}].trace")
+        trace = resolve_platoon(str(local) if local is not None else p.trace)
         out.append((trace.name, platoon_rows(replay_scenario(trace), trace_starts(trace, p.cars))))
     return out
 

@@ -31,7 +31,7 @@ from ..control.settings import (
     shipped_mapping,
 )
 from ..errors import FormatError, did_you_mean
-from ..files import read_text
+from ..files import confined, read_text
 from ..validate import STRICT, Real, load_yaml, validate
 
 #: what a candidate is scored on, per scenario (lower is better)
@@ -135,7 +135,10 @@ class Tune:
 
     def __init__(self, spec: TuneFile, where, folder: Path):
         self.spec, self.where, self.folder = spec, str(where), folder
-        self.base_path = folder / spec.settings if spec.settings else None
+        self.base_path = None
+        if spec.settings:
+            found = confined(spec.settings, folder, where, "settings")
+            self.base_path = found or folder / spec.settings  # (missing: the reader says so)
         base = load_settings(self.base_path)  # checks the file; names it in errors
         user = {} if self.base_path is None else load_yaml(read_text(self.base_path),
                                                            self.base_path) or {}  # fmt: skip

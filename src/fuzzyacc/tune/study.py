@@ -86,7 +86,7 @@ class Tuner:
         self.train = scenario_set(self.spec.train, tune.folder, tune.where, "train")
         self.validation = (scenario_set(self.spec.validation, tune.folder, tune.where,
                                         "validation") if self.spec.validation else [])  # fmt: skip
-        self.platoons = {name: platoon_set(part, tune.folder) if part else []
+        self.platoons = {name: platoon_set(part, tune.folder, tune.where) if part else []
                          for name, part in (("train", self.spec.train),
                                             ("validation", self.spec.validation))}  # fmt: skip
         self.evaluator = self._evaluator(self.train, self.platoons["train"])
