@@ -76,3 +76,17 @@ def test_the_paper_structure_amplifies_at_low_frequency_as_its_linear_loop_says(
         high = rows[rows.frequency_hz == 0.2]["gain"]
         assert (low > 1.0).all() and (low < 1.3).all(), controller
         assert (high < 0.6).all(), controller
+
+
+def test_a_known_policy_is_measured_against_not_fitted():
+    """Errors that a line fits (a lag proportional to speed on a ramp) vanish against the
+    fitted line but not against the policy the cars run: ratios then are the errors'."""
+    t = np.arange(0, 100, 0.1)
+    speeds = np.tile(10.0 + 0.1 * t, (4, 1))
+    safe = np.array([3.0 + 1.5 * speeds[k + 1] for k in range(3)])
+    gaps = np.array([safe[k] + 0.5**k * (1.0 + 0.2 * speeds[k + 1]) for k in range(3)])
+    fitted = string_metrics(t, speeds, gaps)
+    assert max(c["spacing_error_l2"] for c in fitted["cars"]) < 1e-9  # all fitted away
+    known = string_metrics(t, speeds, gaps, safe)
+    np.testing.assert_allclose(known["l2_ratio"], 0.5, rtol=1e-9)
+    assert known["cars"][0]["fitted_time_gap_s"] == pytest.approx(1.7)  # still reported

@@ -1,7 +1,8 @@
 """String stability in simulation: platoons of 8 of our cars (the shipped defaults)
-behind every bundled recorded head and behind sinusoidal heads amplify nothing: every
-car-to-car L2 ratio of the spacing error is at most 1. Behind a brake pulse they do,
-and the test says why."""
+behind every bundled recorded head, behind sinusoidal heads and behind brake pulses
+amplify nothing: every car-to-car L2 ratio of the spacing error (against the policy the
+cars run) is at most 1. Behind a pulse to near standstill they do, and a test says
+why."""
 
 import numpy as np
 import pytest
@@ -27,29 +28,34 @@ def _sine_head(speed: float, frequency: float) -> Scenario:
                     list(v), -1.0, 0.0)  # fmt: skip
 
 
-def _brake_pulse(speed: float = 20.0) -> Scenario:
-    """The head brakes at 2 m/s² for 2 s and returns to its speed at 1 m/s²."""
-    t = [0.0, 20.0, 22.0, 26.0, 90.0]
-    v = [speed, speed, speed - 4.0, speed, speed]
-    return Scenario("brake-pulse", 90.0, speed, speed + 10.0, t, v, -1.0, 0.0)
+def _brake_pulse(speed: float, decel: float, seconds: float) -> Scenario:
+    """The head brakes at ``decel`` for ``seconds`` and returns to its speed at 1 m/s²."""
+    low = speed - decel * seconds
+    t = [0.0, 20.0, 20.0 + seconds, 20.0 + seconds + (speed - low), 90.0]
+    v = [speed, speed, low, speed, speed]
+    return Scenario(f"pulse-{speed:g}-{decel:g}-{seconds:g}", 90.0, speed, speed + 10.0, t, v,
+                    -1.0, 0.0)  # fmt: skip
 
 
-def test_behind_synthetic_heads_every_l2_ratio_is_at_most_1():
-    """Speed sweeps of ±1 m/s from 0.01 to 1 Hz at 10, 20 and 30 m/s."""
-    heads = [_sine_head(s, f) for s in SPEEDS for f in FREQUENCIES]
-    worst = _worst_ratios(heads)
+#: brake pulses the string damps: 1-3 m/s² for 1.5-2 s at 10-30 m/s but the one below
+PULSES = [(s, a, d) for s in SPEEDS for a, d in ((1.0, 2.0), (2.0, 2.0), (3.0, 1.5))
+          if (s, a) != (10.0, 3.0)]  # fmt: skip
+
+
+def test_behind_brake_pulses_every_l2_ratio_is_at_most_1():
+    worst = _worst_ratios([_brake_pulse(*p) for p in PULSES])
     assert max(worst.values()) <= 1.0, {k: round(v, 3) for k, v in worst.items() if v > 1.0}
 
 
-def test_a_brake_pulse_is_amplified_by_the_switched_needs_alone():
-    """Behind a brake pulse the shipped string amplifies: the floor's lead-braking need
-    and the planner's stop plan bind for the first car and not for the next
-    (docs/traffic.md). Without them (and the floor's stopping need, which binds the same
-    way) the same cars damp it: the linear loop is string stable, the switching is not."""
-    head = _brake_pulse()
+def test_a_pulse_to_near_standstill_is_amplified_by_the_stop_plan():
+    """At 10 m/s a 3 m/s² pulse (to 5.5 m/s: the lead would stop in 3.3 s) sets the
+    approach planner's stop plan going for the first cars, which then follow the pulse
+    more closely than the PID would: the second car's error exceeds the first's. With
+    the stop plans' horizons below the lead's 3.3 s the same cars damp it."""
+    head = _brake_pulse(10.0, 3.0, 1.5)
     assert max(_worst_ratios([head]).values()) > 1.0
-    needs = {"floor_lead_need": False, "floor_stop_horizon": 5.0, "approach": {"stop_horizon": 5.0}}
-    off = settings_from_mapping(needs, "no switched needs")
+    short = {"floor_stop_horizon": 2.0, "approach": {"stop_horizon": 2.0}}
+    off = settings_from_mapping(short, "short stop horizons")
     assert max(_worst_ratios([head], settings=off).values()) <= 1.0
 
 

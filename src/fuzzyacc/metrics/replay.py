@@ -50,12 +50,13 @@ def replay(traces, set_speed=None, policy: str = "constant-time-gap", **options)
 
 
 def our_string(frame, cars: int):
-    """``(t, speeds, gaps)`` of our platoon's rows (the head first), for
-    :func:`.string.string_metrics`."""
+    """``(t, speeds, gaps, safe)`` of our platoon's rows (the head first; ``safe``: each
+    car's safe distance, the policy it runs), for :func:`.string.string_metrics`."""
     rows = [frame[frame["car"] == k] for k in range(1, cars + 1)]
     t = rows[0]["t"].to_numpy()
     speeds = [rows[0]["lead_speed"].to_numpy()] + [r["speed"].to_numpy() for r in rows]
-    return t, np.array(speeds), np.array([r["gap"].to_numpy() for r in rows])
+    gaps, safe = (np.array([r[c].to_numpy() for r in rows]) for c in ("gap", "d_safe"))
+    return t, np.array(speeds), gaps, safe
 
 
 def platoon(

@@ -3,11 +3,15 @@
 Per car k (1 = the first behind the head), on the samples where every car of the string
 moves faster than ``MOVING`` (1 m/s; standstill gaps follow no time-gap law):
 
-- the **spacing error** ``e_k = gap_k - (s0_k + h_k * v_k)``, against the constant-time-gap
-  line that fits the car's own gaps best (least squares: ``s0_k`` in m, ``h_k`` in s). The
-  same for our cars and recorded ones, whose spacing policy is not published. (For ours
-  the fit is not the policy they run, 3 m + 1.5 s by default: it also holds the lag of
-  the gap behind the policy while the lead speeds up.)
+- the **spacing error** ``e_k = gap_k - d_k``, against the spacing policy car k runs:
+  for our cars their safe distance as they computed it (``d_safe``); for recorded cars,
+  whose policy is not published, the constant-time-gap line ``s0_k + h_k * v_k`` that
+  fits their own gaps best (least squares: ``s0_k`` in m, ``h_k`` in s; reported for
+  ours too). A fitted line is no stand-in for a known policy: over a run whose speed
+  spans little it also fits the gap's lag behind the policy, and the first car's
+  residual comes out the smallest of the string (behind a 2 m/s² brake pulse at
+  20 m/s: 0.65 against the policy's 4.5), so ratios to it read as amplification where
+  every car's error against its policy shrinks.
 - ``l2`` = sqrt(sum e² dt) (m·s^0.5) and ``peak`` = max |e| (m); the same of the relative
   speed ``v_{k-1} - v_k`` (m/s), which needs no policy at all.
 - the **amplification** from car k-1 to car k (k >= 2): ``l2_k / l2_{k-1}`` and
@@ -45,12 +49,14 @@ def _norms(x, dt):
     return float(np.sqrt(np.sum(x**2) * dt)), float(np.abs(x).max()) if x.size else 0.0
 
 
-def string_metrics(t, speeds, gaps) -> dict:
+def string_metrics(t, speeds, gaps, safe=None) -> dict:
     """Per-car figures and the car-to-car amplification of a string of cars.
 
     ``speeds`` (cars + 1, samples) with the head first, ``gaps`` (cars, samples): the
-    gap of each follower to the car ahead; ``t`` evenly spaced (s). Ratios are lists
-    with one entry per car after the first follower."""
+    gap of each follower to the car ahead; ``safe`` (cars, samples): each follower's
+    spacing policy where it is known (our cars' ``d_safe``), else the fitted line;
+    ``t`` evenly spaced (s). Ratios are lists with one entry per car after the first
+    follower."""
     t = np.asarray(t, dtype=float)
     speeds = np.asarray(speeds, dtype=float)
     gaps = np.asarray(gaps, dtype=float)
@@ -60,7 +66,8 @@ def string_metrics(t, speeds, gaps) -> dict:
     for k in range(1, speeds.shape[0]):
         v, g = speeds[k, moving], gaps[k - 1, moving]
         s0, h = fitted_policy(v, g) if v.size >= 2 else (np.nan, np.nan)
-        e_l2, e_peak = _norms(g - (s0 + h * v), dt)
+        policy = s0 + h * v if safe is None else np.asarray(safe, dtype=float)[k - 1, moving]
+        e_l2, e_peak = _norms(g - policy, dt)
         r_l2, r_peak = _norms(speeds[k - 1, moving] - v, dt)
         cars.append(
             {

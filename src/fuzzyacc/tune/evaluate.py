@@ -157,7 +157,8 @@ class Evaluator:
         bad = sum(x for k, x in got.items() if k.startswith(VIOLATION)).reshape(c, per)
         amplification = np.full((c, p), np.nan)
         violated = np.zeros((c, p))
-        speed, gap, lead = (CHANNELS.index(k) for k in ("speed", "gap", "lead_speed"))
+        speed, gap, lead, safe = (CHANNELS.index(k)
+                                  for k in ("speed", "gap", "lead_speed", "d_safe"))  # fmt: skip
         for i in range(c):
             row = i * per
             for j, (_, cars) in enumerate(self.platoons):
@@ -165,7 +166,8 @@ class Evaluator:
                 m = n[row]
                 block = rec[row : row + k, :m]
                 speeds = np.vstack([block[0, :, lead], block[:, :, speed]])
-                ratios = string_metrics(t[:m], speeds, block[:, :, gap])["l2_ratio"]
+                ratios = string_metrics(t[:m], speeds, block[:, :, gap],
+                                        block[:, :, safe])["l2_ratio"]  # fmt: skip
                 amplification[i, j] = max(ratios) if ratios else np.nan
                 violated[i, j] = bad[i, row - i * per : row - i * per + k].sum()
                 row += k
