@@ -1,7 +1,8 @@
 """Benchmark: the shipped ACC against the MPC on the same car, where an ACC is judged.
 
-The standard suite and the approach families (``examples/families/``: gentle stops, far
-stops), each scenario run by the fuzzy PID and by the MPC (openpilot-style), same car,
+The standard suite and the scenario families (``examples/families/``: gentle stops, far
+stops, close cut-ins, leads that brake and go, stop-and-go queues), each scenario run
+by the fuzzy PID and by the MPC (openpilot-style), same car,
 lower controller, plant and radar. Per scenario: RMS jerk (the car's) and least time to
 collision; over all: the share of scenarios where ours is no jerkier, the median of our
 least TTC over the MPC's, collisions within authority and ISO 15622 passes; and the
@@ -33,6 +34,7 @@ from fuzzyacc.scenario.library import resolve
 from fuzzyacc.scenario.sweep import load_sweep
 
 FAMILIES = Path(__file__).parents[1] / "examples" / "families"
+FAMILY_NAMES = ("gentle-stops", "far-stops", "cut-ins", "brake-and-go", "stop-and-go")
 PROFILE = "iso15622"
 AUTHORITY = 3.5  # m/s²
 GOALS = {"jerk_no_higher_share": 2 / 3, "median_ttc_ratio": 0.9,
@@ -41,7 +43,7 @@ GOALS = {"jerk_no_higher_share": 2 / 3, "median_ttc_ratio": 0.9,
 
 def scenarios() -> list:
     out = [s for s, _ in resolve("standard")]
-    for name in ("gentle-stops", "far-stops"):
+    for name in FAMILY_NAMES:
         sweep = load_sweep(FAMILIES / f"{name}.yaml")
         out += [sweep.scenario(i) for i in range(len(sweep))]
     return out
@@ -86,7 +88,7 @@ def main() -> None:
         "iso_pass": int(sum(bool(o["iso_pass"]) for o in ours)),
         "mpc_over_fuzzy_pid_step_cost": step["mpc"] / step["fuzzy-pid"],
     }  # fmt: skip
-    print(f"{len(cases)} scenarios (standard suite and the approach families), {PROFILE}")
+    print(f"{len(cases)} scenarios (standard suite and the families), {PROFILE}")
     print(f"{'':34s} {'fuzzy PID':>10s} {'MPC':>10s}")
     for label, x, fmt in (
         ("median RMS jerk (m/s³)", jerk, ".3f"),

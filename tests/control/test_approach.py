@@ -84,3 +84,17 @@ def test_the_papers_structure_ends_gentle_stops_hard():
     assert not paper.approach.enabled and shipped_settings().approach.enabled
     before = family_table(FAMILIES / "gentle-stops.yaml", settings=paper)
     assert (before.low_speed_decel > 2.0).sum() >= 3, before.low_speed_decel
+
+
+@pytest.mark.parametrize("name", ["cut-ins", "brake-and-go", "stop-and-go"])
+def test_cut_ins_brake_and_go_and_queues_keep_iso_15622_without_a_collision(name):
+    """Close cut-ins (slower and faster, 10-50 m), leads that brake and go again, and
+    stop-and-go queues (ISO profile): no collision within authority (the need from the
+    moment the vehicle is seen at most 3.5 m/s²), every ISO 15622 check passed."""
+    table = family_table(FAMILIES / f"{name}.yaml")
+    within = table[table.first_seen_need <= AUTHORITY]
+    assert len(within) >= 20 and not within.collision.any()
+    for check in ("iso_decel_ok", "iso_accel_ok", "iso_jerk_ok"):
+        assert table[check].astype(bool).all(), (check, table.loc[~table[check].astype(bool)])
+    if name == "stop-and-go":  # each stop ends 2-5 m behind the lead
+        assert table.stopped_gap_m.between(2.0, 5.0).all(), table.stopped_gap_m
