@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import time
 from importlib import resources
+from pathlib import Path
 
 import pytest
 
@@ -22,6 +23,7 @@ SWEEP = (
 _DATA = resources.files("fuzzyacc") / "data"
 VEHICLE = (_DATA / "vehicles" / "c-class-hatchback.yaml").read_text()
 ENGINE = (_DATA / "fuzzy" / "fc-paper.yaml").read_text()
+FIS = (Path(__file__).parents[2] / "examples" / "tipper.fis").read_text()
 
 
 def _laughs(levels: int = 9) -> str:
@@ -62,7 +64,12 @@ CASES = [
      "Input should be a finite number"),
     ("nan-engine.yaml", ENGINE.replace("range: [-3, 3]", "range: [-3, .nan]", 1),
      "fuzzy eval {f} --input E2=0", "NaN is not accepted"),
+    ("nan-range.fis", FIS.replace("Range=[0 10]", "Range=[0 nan]", 1),
+     "fuzzy eval {f} --input service=0 --input food=0", ":16: expected finite numbers"),
     # not numbers at all
+    ("text-count.fis", FIS.replace("NumInputs=2", "NumInputs=two"),
+     "fuzzy eval {f} --input service=0 --input food=0",
+     ":5: NumInputs: expected a whole number, got 'two'"),
     ("true-filter.yaml", "following:\n  derivative_filter: true\n", "run paper --settings {f}",
      "following.derivative_filter: Input should be a valid number, got True"),
     ("text-gain.yaml", "following:\n  base_gains: ['0.25', 0.0015, 0.9]\n",

@@ -81,9 +81,20 @@ def _str(fields, key, path, sec_line) -> str:
 
 def _floats(text: str, path, line) -> list[float]:
     try:
-        return [float(v) for v in text.replace(",", " ").split()]
+        out = [float(v) for v in text.replace(",", " ").split()]
     except ValueError:
         raise FormatError(path, line, f"expected numbers, got '{text}'") from None
+    if not all(math.isfinite(x) for x in out):
+        raise FormatError(path, line, f"expected finite numbers, got '{text}'")
+    return out
+
+
+def _count(fields, key, path, sec_line) -> int:
+    """A field that counts (NumInputs, NumMFs, ...): a whole number, 0 or more."""
+    text = _str(fields, key, path, sec_line)
+    if not text.strip().isdigit():
+        raise FormatError(path, fields[key][1], f"{key}: expected a whole number, got '{text}'")
+    return int(text)
 
 
 def _variable(fields, sec_line, path):
@@ -108,7 +119,7 @@ def _variable(fields, sec_line, path):
             terms[tname] = mf.MATLAB[kind](_floats(params, path, no))
         except FuzzyError as err:
             raise FormatError(path, no, str(err)) from None
-    n = int(_str(fields, "NumMFs", path, sec_line)) if "NumMFs" in fields else len(terms)
+    n = _count(fields, "NumMFs", path, sec_line) if "NumMFs" in fields else len(terms)
     if n != len(terms):
         raise FormatError(path, sec_line, f"NumMFs={n} but {len(terms)} MF lines")
     return name, tuple(rng), terms
@@ -141,8 +152,8 @@ def loads(text: str, path="<string>", resolution: int | None = None) -> Engine:
     kind = _str(system, "Type", path, sys_line).lower()
     if kind not in ("mamdani", "sugeno"):
         raise FormatError(path, system["Type"][1], f"unsupported Type '{kind}'")
-    n_in = int(_str(system, "NumInputs", path, sys_line))
-    n_out = int(_str(system, "NumOutputs", path, sys_line))
+    n_in = _count(system, "NumInputs", path, sys_line)
+    n_out = _count(system, "NumOutputs", path, sys_line)
     methods = {}
     for key in ("AndMethod", "OrMethod", "ImpMethod", "AggMethod"):
         if key in system:
