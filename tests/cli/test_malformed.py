@@ -112,6 +112,12 @@ CASES = [
     ("fine-engine.yaml", ENGINE.replace("Kp: {range: [-3, 3], terms: *seven}",
                                         "Kp: {range: [-3, 3], terms: *seven, resolution: 1e9}"),
      "fuzzy eval {f} --input E2=0 --input Vr=0", "resolution must be 1 to 10,000,000"),
+    ("big-grid.yaml", "base: paper-fc-cutin\nmode: grid\nparameters:\n" + "".join(
+        f"  scenario.{k}: [{', '.join(map(str, range(1, 301)))}]\n"
+        for k in ("host.speed_kmh", "lead.gap_m", "lead.speed_kmh")),
+     "sweep {f} --out {d}/s.parquet", "a grid of 27,000,000 samples, more than 10,000,000"),
+    ("long.csv", "time,speed\n0,10\n100000000,10\n", "replay {f}",
+     "column 't': the trace lasts 1e+08 s, more than 4 h"),
     # a trace column given twice: which one is meant is a guess
     ("twice.csv", "time,speed,speed\n0,1,2\n1,1,2\n", "replay {f}",
      ":1: column 'speed' given twice"),

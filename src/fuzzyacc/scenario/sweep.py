@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import copy
 import itertools
+import math
 import re
 import zlib
 from pathlib import Path
@@ -37,6 +38,9 @@ from .files import builtin_files, parse_scenario
 
 KINDS = ("scenario", "vehicle", "controller")
 _STEP = re.compile(r"([A-Za-z_][A-Za-z0-9_-]*)((?:\[\d+\])*)")
+
+
+MAX_SAMPLES = 10_000_000  # samples of a sweep, random or grid
 
 
 class _Strict(BaseModel):
@@ -57,7 +61,7 @@ class Worst(_Strict):
 class SweepFile(_Strict):
     base: str
     mode: Literal["random", "grid"] = "random"
-    samples: Annotated[int, Field(ge=1, le=10_000_000)] | None = None
+    samples: Annotated[int, Field(ge=1, le=MAX_SAMPLES)] | None = None
     seed: Annotated[int, Field(ge=0)] = 0
     parameters: Annotated[
         dict[str, Range | Annotated[list[Real], Field(min_length=1)]], Field(min_length=1)
@@ -138,6 +142,10 @@ def samples(spec: SweepFile, where) -> dict[str, np.ndarray]:
             axes.append(v)
         if spec.samples is not None:
             raise FormatError(where, None, "samples: a grid's samples are its product; drop it")
+        size = math.prod(len(a) for a in axes)
+        if size > MAX_SAMPLES:
+            raise FormatError(where, None, f"parameters: a grid of {size:,} samples, more "
+                              f"than {MAX_SAMPLES:,}")  # fmt: skip
         grid = list(itertools.product(*axes))
         return {p: np.array([g[k] for g in grid], dtype=float) for k, p in enumerate(names)}
     if spec.samples is None:

@@ -61,6 +61,7 @@ GUESSES = {
 HEADER_SEARCH = 12  # lines searched for the raw format's column line
 EVEN_STEP = 1e-3  # relative jitter of the time step beyond which samples are resampled
 NEGATIVE_SPEED = -0.5  # m/s: below this a speed is an error, above it GPS noise (set to 0)
+MAX_TRACE_S = 4 * 3600.0  # s: the longest trace replayed (a run's record grows with it)
 
 
 @dataclass(frozen=True)
@@ -170,6 +171,9 @@ def _checked_time(path, t: np.ndarray, first_line: int):
     if bad.size:
         raise _error(path, "time does not increase", first_line + int(bad[0]) + 1)
     t = t - t[0]
+    if t[-1] > MAX_TRACE_S:
+        raise _error(path, f"column 't': the trace lasts {t[-1]:.3g} s, more than "
+                     f"{MAX_TRACE_S / 3600:g} h (is its time in ms? --time-unit ms)")  # fmt: skip
     median = float(np.median(step))
     if np.abs(step - median).max() <= EVEN_STEP * median:
         return t, None
