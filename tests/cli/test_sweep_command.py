@@ -103,6 +103,16 @@ def test_interrupted_it_says_so_in_one_line_and_a_second_sweep_is_refused(tmp_pa
     assert "Traceback" not in err and not out.exists()
 
 
+def test_a_symlink_for_the_worst_samples_folder_is_refused_before_the_run(tmp_path, capsys):
+    path = _sweep_file(tmp_path, n=4, batch=2)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / "r.worst").symlink_to(elsewhere)
+    assert main(["sweep", str(path), "--out", str(tmp_path / "r.parquet")]) == 2
+    assert "r.worst is a symlink" in capsys.readouterr().err
+    assert not (tmp_path / "r.parquet").exists() and not list(elsewhere.iterdir())
+
+
 def test_resume_refuses_a_changed_sweep(tmp_path, capsys):
     path = _sweep_file(tmp_path, n=4, batch=2)
     out = tmp_path / "r.parquet"

@@ -41,6 +41,10 @@ def cmd_sweep(args) -> None:
     if out.suffix.lower() != ".parquet":
         raise UserError(f"--out: a .parquet file, got {args.out!r}")
     sweep = load_sweep(args.file)  # every sample's ends are checked first
+    worst_dir = out.with_name(out.stem + ".worst")
+    if worst_dir.is_symlink():  # checked before the run: nothing written through it
+        raise UserError(f"--out: {worst_dir} is a symlink; the worst samples are not "
+                        "written through one")  # fmt: skip
     client = _client(args)
     bar, update = progress(f"sweep {Path(args.file).name}", unit="samples")
     try:
@@ -51,7 +55,7 @@ def cmd_sweep(args) -> None:
         if client is not None:
             client.close()
     summary = failures(table)
-    worst = save_worst(sweep, table, out.with_name(out.stem + ".worst"))
+    worst = save_worst(sweep, table, worst_dir)
     spec = sweep.spec
     print(f"sweep {args.file}: {summary['samples']} samples ({len(sweep.parameters)} "
           f"parameters), controller {spec.controller}, profile {spec.profile}")  # fmt: skip
