@@ -1,11 +1,14 @@
 """Malformed files, of every kind a user hands the CLI, each answered the same way: exit
 status 2, one line naming the file and the field (or line), nothing on standard output,
-nothing written, in bounded time. Each entry is a mechanism, not a file: numbers that
-are not finite or not numbers, keys given twice, YAML that expands without bound or
-nests without end, speeds no vehicle has, names that repeat in a run."""
+nothing written, in bounded time. Each entry of CASES is a mechanism: numbers that are
+not finite or not numbers, keys given twice, YAML that expands without bound or nests
+without end, sizes without bound, paths out of the file's folder, speeds no vehicle
+has, names that repeat in a run; GENERATED puts every kind of bad value in field after
+field of scenario, settings and vehicle files (170 files in all)."""
 
 from __future__ import annotations
 
+import copy
 import time
 from importlib import resources
 from pathlib import Path
@@ -150,6 +153,12 @@ CASES = [
 
 @pytest.mark.parametrize("name, text, command, message", CASES, ids=[c[0] for c in CASES])
 def test_a_malformed_file_gets_one_line(tmp_path, capsys, name, text, command, message):
+    _answered_in_one_line(tmp_path, capsys, name, text, command, message)
+
+
+def _answered_in_one_line(tmp_path, capsys, name, text, command, message):
+    """Run ``command`` on the file ``name`` holding ``text``: status 2, one line with
+    the file's name and ``message``, nothing on stdout, nothing written, under 5 s."""
     path = tmp_path / name
     path.write_text(text)
     before = sorted(tmp_path.iterdir())
@@ -181,3 +190,82 @@ def test_the_corpus_covers_every_kind_of_file():
     kinds = {c[2].split()[0] + (" --settings" if "--settings" in c[2] else "") for c in CASES}
     assert kinds == {"run", "run --settings", "vehicle", "sweep", "fuzzy", "replay"}
     assert len({c[0] for c in CASES}) == len(CASES)
+
+
+#: every kind of bad value, put in field after field of each kind of file: the shared
+#: number type and loader must answer each the same way, naming the field
+BAD_VALUES = {"nan": ".nan", "inf": "-.inf", "true": "true", "text": "'1e3 m'", "list": "[1, 2]"}
+SCENARIO_FIELDS = [
+    "duration_s",
+    "host.speed_kmh",
+    "host.set_speed_kmh",
+    "host.time_gap_s",
+    "lead.gap_m",
+    "lead.speed_kmh",
+    "road.grade_pct",
+    "road.adhesion",
+    "radar.range_m",
+    "radar.dropout",
+    "radar.latency_s",
+    "radar.range_noise_m",
+]
+SETTINGS_FIELDS = [
+    "floor_jerk",
+    "target_hold",
+    "following.derivative_filter",
+    "following.integral_band",
+    "cruise.derivative_filter",
+    "approach.margin",
+    "approach.jerk",
+    "standstill.hold_accel",
+]
+VEHICLE_FIELDS = ["body.mass", "body.cg_height", "road.air_density", "wheels.rolling_radius"]
+_FULL_SCENARIO = {"duration_s": 10, "host": {"speed_kmh": 50, "set_speed_kmh": 60,
+                  "time_gap_s": 1.5}, "lead": {"gap_m": 40, "speed_kmh": 40},
+                  "road": {"grade_pct": 1, "adhesion": 0.9},
+                  "radar": {"range_m": 150, "dropout": 0.1, "latency_s": 0.1,
+                            "range_noise_m": 0.1}}  # fmt: skip
+
+
+def _with(doc: dict, field: str, value: str) -> str:
+    """``doc`` as YAML with ``field`` (a dotted path) set to the YAML text ``value``."""
+    import yaml
+
+    doc = copy.deepcopy(doc)
+    node = doc
+    keys = field.split(".")
+    for key in keys[:-1]:
+        node = node.setdefault(key, {})
+    node[keys[-1]] = yaml.safe_load(f"x: {value}")["x"]
+    return yaml.safe_dump(doc, sort_keys=False)
+
+
+def _vehicle_with(field: str, value: str) -> str:
+    section, key = field.split(".")
+    lines, inside = [], False
+    for line in VEHICLE.splitlines():
+        inside = (line == f"{section}:") or (inside and line.startswith("  "))
+        if inside and line.startswith(f"  {key}:"):
+            line = f"  {key}: {value}"
+        lines.append(line)
+    return "\n".join(lines) + "\n"
+
+
+GENERATED = (
+    [(f"{f}-{b}.yaml", _with(_FULL_SCENARIO, f, v), "run {f}", f)
+     for f in SCENARIO_FIELDS for b, v in BAD_VALUES.items()]
+    + [(f"settings-{f}-{b}.yaml", _with({}, f, v), "run paper --settings {f}", f)
+       for f in SETTINGS_FIELDS for b, v in BAD_VALUES.items()]
+    + [(f"vehicle-{f}-{b}.yaml", _vehicle_with(f, v), "vehicle {f} --no-tracking", f)
+       for f in VEHICLE_FIELDS for b, v in BAD_VALUES.items()]
+)  # fmt: skip
+
+
+@pytest.mark.parametrize("name, text, command, field", GENERATED, ids=[g[0] for g in GENERATED])
+def test_a_bad_value_in_any_field_gets_one_line_naming_it(tmp_path, capsys, name, text,
+                                                          command, field):  # fmt: skip
+    _answered_in_one_line(tmp_path, capsys, name, text, command, field)
+
+
+def test_the_corpus_holds_over_a_hundred_files():
+    assert len(CASES) + len(GENERATED) >= 100
