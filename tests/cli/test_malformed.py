@@ -4,7 +4,7 @@ nothing written, in bounded time. Each entry of CASES is a mechanism: numbers th
 not finite or not numbers, keys given twice, YAML that expands without bound or nests
 without end, sizes without bound, paths out of the file's folder, speeds no vehicle
 has, names that repeat in a run; GENERATED puts every kind of bad value in field after
-field of scenario, settings and vehicle files (170 files in all)."""
+field of scenario, settings and vehicle files (167 files in all)."""
 
 from __future__ import annotations
 
