@@ -18,6 +18,7 @@ from pathlib import Path
 
 from .atomic import output_lock, write_parquet, write_text
 from .errors import FuzzyaccError, require
+from .interrupt import between_units
 from .metrics.sweep import check_metrics, run_batch
 
 
@@ -70,11 +71,11 @@ def run_sweep(sweep, out, resume: bool = False, client=None, progress=None):
     check_metrics(sweep)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    with output_lock(out):
-        return _run_sweep(sweep, out, resume, client, progress)
+    with output_lock(out), between_units() as check:
+        return _run_sweep(sweep, out, resume, client, progress, check)
 
 
-def _run_sweep(sweep, out: Path, resume: bool, client, progress):
+def _run_sweep(sweep, out: Path, resume: bool, client, progress, check):
     import pandas as pd
 
     parts, batches, done = _prepare(sweep, out, resume)
@@ -93,6 +94,7 @@ def _run_sweep(sweep, out: Path, resume: bool, client, progress):
         progress(finished, total)
     if client is None:
         for k in todo:
+            check()
             store(k, run_batch(sweep, batches[k]))
     else:
         from dask.distributed import as_completed
@@ -100,7 +102,9 @@ def _run_sweep(sweep, out: Path, resume: bool, client, progress):
         sent = client.scatter(sweep, broadcast=True)
         futures = {client.submit(run_batch, sent, batches[k], pure=False): k for k in todo}
         for future in as_completed(futures):
-            store(futures[future], future.result())
+            store(futures[future], future.result())  # a finished batch is saved first
+            check()
+    check()  # every part is saved: a resume only gathers them
     frames = [pd.read_parquet(parts / f"part-{k:06d}.parquet") for k in range(len(batches))]
     table = pd.concat(frames, ignore_index=True).sort_values("sample", ignore_index=True)
     write_parquet(table, out)

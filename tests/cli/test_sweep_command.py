@@ -98,8 +98,9 @@ def test_interrupted_it_says_so_in_one_line_and_a_second_sweep_is_refused(tmp_pa
         second.stderr == f"fuzzyacc: error: {out}: another fuzzyacc run is writing it; wait "
         "for it to end or write elsewhere\n"
     )
-    assert proc.returncode == 130
-    assert err.splitlines()[-1] == "fuzzyacc: interrupted; go on with --resume"
+    assert (proc.returncode, err.splitlines()[-1:]) == (
+        130, ["fuzzyacc: interrupted; go on with --resume"]), err  # fmt: skip
+    assert "fuzzyacc: stopping once the work in hand is saved" in err
     assert "Traceback" not in err and not out.exists()
 
 

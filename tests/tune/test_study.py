@@ -85,6 +85,31 @@ def test_a_tune_killed_mid_run_resumes_to_the_uninterrupted_result(small_tune, t
     assert best_a == best_b
 
 
+def test_ctrl_c_stops_a_tune_after_a_generation_and_a_second_is_refused(small_tune, tmp_path):
+    """Ctrl-C: the generation in hand is saved to the checkpoint, status 130 and one line
+    saying how to go on; while one tune writes a folder, a second onto it is refused."""
+    file = small_tune(generations=400)  # minutes: interrupted long before
+    out = tmp_path / "t"
+    command = [sys.executable, "-m", "fuzzyacc", "tune", str(file), "--out", str(out)]
+    proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)  # fmt: skip
+    deadline = time.monotonic() + 300
+    while _checkpointed(out / "checkpoint.json") < 1 and time.monotonic() < deadline:
+        assert proc.poll() is None, "the tune ended before it could be interrupted"
+        time.sleep(0.01)
+    second = subprocess.run(command, capture_output=True, text=True, timeout=300)
+    assert proc.poll() is None, "the tune ended before it could be interrupted"
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=300)
+    busy = f"fuzzyacc: error: {out}: another fuzzyacc run is writing it; wait for it to end "
+    assert (second.returncode, second.stderr) == (2, busy + "or write elsewhere\n"), second.stderr
+    assert (proc.returncode, err.splitlines()[-1:]) == (
+        130, ["fuzzyacc: interrupted; go on with --resume"]), err  # fmt: skip
+    assert "Traceback" not in err
+    assert 1 <= _checkpointed(out / "checkpoint.json") < 400
+    assert not (out / "best-settings.yaml").exists()
+
+
 def test_resume_refuses_a_checkpoint_of_another_tune(small_tune, tmp_path, capsys):
     out = tmp_path / "out"
     file = small_tune(generations=2)

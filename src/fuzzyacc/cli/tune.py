@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 import sys
 
-from ..atomic import write_text
+from ..atomic import output_lock, write_text
 from .common import check_output
 
 
@@ -41,12 +41,18 @@ def cmd_tune(args) -> None:
     tuner = Tuner(tune, out)  # and every scenario
     bar, update = _bar()
     tuner.progress = update
-    try:
-        study = tuner.run(args.resume)
-    finally:
-        if bar is not None:
-            bar.stop()
-    paths = save(study, tune, out)
+    with output_lock(out):  # a second tune onto the folder would overwrite this one's
+        try:
+            study = tuner.run(args.resume)
+        finally:
+            if bar is not None:
+                bar.stop()
+        paths = save(study, tune, out)
+        heading = (f"{args.file}: controller {tune.spec.controller}, {len(tuner.train)} "
+                   f"training and {len(tuner.validation)} validation scenarios, "
+                   f"{study.evaluations} candidates")  # fmt: skip
+        report = out / "report.html"
+        write_text(report, tune_report(f"fuzzyacc tune {args.file}", heading, study, tune))
     best = study.best
     print(
         f"{study.evaluations} candidates in {study.seconds:.1f} s ({study.stopped}); "
@@ -54,15 +60,7 @@ def cmd_tune(args) -> None:
     )
     for p in tune.paths:
         print(f"  {p}: {tune.start[p]:.6g} -> {best[p]:.6g}")
-    heading = (f"{args.file}: controller {tune.spec.controller}, {len(tuner.train)} training "
-               f"and {len(tuner.validation)} validation scenarios, {study.evaluations} "
-               f"candidates")  # fmt: skip
-    write_text(out / "report.html", tune_report(f"fuzzyacc tune {args.file}", heading, study,
-                                                tune))  # fmt: skip
-    print(
-        f"wrote {paths['settings']}, {paths['candidates']}, {paths['scenarios']} and "
-        f"{out / 'report.html'}"
-    )
+    print(f"wrote {paths['settings']}, {paths['candidates']}, {paths['scenarios']} and {report}")
 
 
 def add(sub) -> None:

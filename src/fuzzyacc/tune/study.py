@@ -26,6 +26,7 @@ import numpy as np
 
 from ..atomic import write_text
 from ..errors import FormatError, FuzzyaccError, require
+from ..interrupt import between_units
 from .evaluate import PLATOON_FIGURES, Evaluator, platoon_set, scenario_set
 from .optimizer import CMA
 from .score import SHOWN, VIOLATION
@@ -127,11 +128,25 @@ class Tuner:
         history = self._resumed(cma) if resume else []
         replayed = len(history)
         loop_began = time.perf_counter()
-        stopped = None
+        with between_units() as check:
+            stopped = self._generations(cma, history, start, check)
+        stopped = stopped or f"{opt.generations} generations"
+        loop_seconds = time.perf_counter() - loop_began
+        study = self._finish(history, start_figures, start, stopped, began)
+        study.generation_seconds = loop_seconds
+        study.evaluations = sum(len(h["objective"]) for h in history[replayed:])
+        study.vehicle_seconds = study.evaluations * self.evaluator.vehicle_seconds
+        return study
+
+    def _generations(self, cma: CMA, history: list, start: dict, check) -> str | None:
+        """Generations until the budget or the optimiser stops (its reason, None for the
+        budget); each one saved to the checkpoint before Ctrl-C is honoured."""
+        opt = self.spec.optimizer
+        weights = self.spec.objectives
         while len(history) < opt.generations:
             stopped = cma.stopped()
             if stopped:
-                break
+                return stopped
             u = cma.ask()
             g = len(history)
             settings, invalid = self._candidates(u, g)
@@ -144,13 +159,8 @@ class Tuner:
             if self.progress is not None:
                 best = min(min(h["objective"]) for h in history)
                 self.progress(len(history), opt.generations, best, opt.population)
-        stopped = stopped or f"{opt.generations} generations"
-        loop_seconds = time.perf_counter() - loop_began
-        study = self._finish(history, start_figures, start, stopped, began)
-        study.generation_seconds = loop_seconds
-        study.evaluations = sum(len(h["objective"]) for h in history[replayed:])
-        study.vehicle_seconds = study.evaluations * self.evaluator.vehicle_seconds
-        return study
+            check()
+        return None
 
     # -- the checkpoint ------------------------------------------------------------------
     @property
