@@ -25,7 +25,7 @@ def test_rows_of_unequal_length_score_as_their_runs_alone():
     n = [np.count_nonzero(t < s.duration - 1e-9) for s in cases]
     assert len(set(n)) > 1  # the batch runs past the shorter scenarios' ends
     vset = [s.set_speed for s in cases]
-    got, need = B.figures(t, rec, COLS, n, vset, [3.5] * 3, ISO)
+    got, need, _ = B.figures(t, rec, COLS, n, vset, [3.5] * 3, ISO)
     runs = simulate(cases, profile="iso15622")
     for k, s in enumerate(cases):
         frame = runs[runs.scenario == s.name]
@@ -54,7 +54,7 @@ def test_closed_forms():
     record = B.of_columns({"speed": v, "gap": gap, "d_safe": gap - 2.0, "lead_speed": lead,
                            "lead_id": np.zeros(t.size), "a_des": np.full(t.size, a0)},
                           t.size)  # fmt: skip
-    got, _ = B.figures(t, record, range(6), [t.size], [40.0], [3.5], ISO)
+    got = B.figures(t, record, range(6), [t.size], [40.0], [3.5], ISO)[0]
     dt = 0.02
     assert got["itae_spacing"][0] == pytest.approx(2.0 * t.sum() * dt, rel=1e-12)
     assert got["min_ttc_s"][0] == pytest.approx(50.0 / 4.0)

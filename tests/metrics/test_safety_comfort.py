@@ -8,7 +8,12 @@ import pytest
 
 from fuzzyacc.control.saturation import load_profiles
 from fuzzyacc.metrics.comfort import comfort_metrics
-from fuzzyacc.metrics.safety import required_deceleration, safety_metrics, spells
+from fuzzyacc.metrics.safety import (
+    available_deceleration,
+    required_deceleration,
+    safety_metrics,
+    spells,
+)
 from fuzzyacc.metrics.tracking import rms_errors
 
 ISO = load_profiles()["iso15622"]
@@ -46,6 +51,39 @@ def test_takeover_requests_and_short_time_gaps():
     assert m["takeover_request_s"] is not None and 11.5 < m["takeover_request_s"] < 12.1
     assert m["takeover_requests"][0] == m["takeover_request_s"]
     assert spells([0, 1, 2, 3, 4], [1, 1, 0, 1, 0]) == [0.0, 3.0]
+
+
+def test_the_ramp_to_full_braking_brings_the_request_forward():
+    """Closing at 20 m/s at 30 m/s: braking at once needs 400 / (2 gap), under 3.5 m/s²
+    beyond 57.1 m. A command at 0 ramps to -3.5 m/s² in 1.4 s at ISO's 2.5 m/s³, which
+    loses half that time's closing, 14 m: a request from 71.1 m. A command already at
+    -3.5 m/s² has no ramp left: no request at 65 m."""
+    gap = np.full(T.size, 65.0)
+    run = {"t": T, "speed": np.full(T.size, 30.0), "gap": gap, "lead_speed": np.full(T.size, 10.0)}
+    coasting = safety_metrics(pd.DataFrame({**run, "a_des": np.zeros(T.size)}), 3.5)
+    braking = safety_metrics(pd.DataFrame({**run, "a_des": np.full(T.size, -3.5)}), 3.5)
+    assert coasting["takeover_request_s"] == 0.0 and braking["takeover_request_s"] is None
+    for edge, asked in ((71.0, True), (71.3, False)):
+        at = safety_metrics(pd.DataFrame({**run, "gap": np.full(T.size, edge),
+                                          "a_des": np.zeros(T.size)}), 3.5)  # fmt: skip
+        assert (at["takeover_request_s"] is not None) == asked, edge
+
+
+def test_the_road_gives_less_than_the_authority_on_ice_and_downhill():
+    """g (mu cos θ + sin θ): 0.3 g on a flat road, less downhill, more uphill; never more
+    than the authority, never less than zero."""
+    flat = available_deceleration([0.0], lambda x: 0.0 * x, 3.5, 0.3, 9.81)
+    assert flat[0] == pytest.approx(0.3 * 9.81)
+    down = available_deceleration([0.0], lambda x: np.full_like(x, -0.10), 3.5, 0.3, 9.81)
+    theta = np.arctan(-0.10)
+    assert down[0] == pytest.approx(9.81 * (0.3 * np.cos(theta) + np.sin(theta)))
+    assert available_deceleration([0.0], lambda x: 0.2 + 0 * x, 3.5, 0.3, 9.81)[0] == 3.5
+    assert available_deceleration([0.0], lambda x: -0.5 + 0 * x, 3.5, 0.3, 9.81)[0] == 0.0
+    # closing at 15 m/s from 36 m, braking already: 3.1 m/s² needed, 2.94 on ice
+    run = {"t": T, "speed": np.full(T.size, 20.0), "gap": np.full(T.size, 36.0),
+           "lead_speed": np.full(T.size, 5.0), "a_des": np.full(T.size, -3.0)}  # fmt: skip
+    assert safety_metrics(pd.DataFrame(run), 3.5)["takeover_request_s"] is None
+    assert safety_metrics(pd.DataFrame(run), flat)["takeover_request_s"] == 0.0
 
 
 def _frame(v, a_des=None):

@@ -6,7 +6,8 @@ A row's samples ``0..n-1`` belong to its run (``n`` per row); the channels are c
 ``cols`` (speed, commanded acceleration, gap, safe distance, lead speed, lead id) of a
 record ``X`` (B, N, channels): the compiled loop's own, read where it lies. The figures
 go to named columns of ``out`` (B, F_N); ``need`` (B, N) receives the required
-deceleration of every sample.
+deceleration of every sample, ``request`` (B, N) 1.0 where a takeover is requested
+(against ``avail`` (B, N), the deceleration the ACC has there).
 """
 
 from __future__ import annotations
@@ -136,9 +137,25 @@ def _ids(gap, vl, lead_id, i):
 
 
 @_inline
-def _need(t, v, gap, vl, lead_id, n, C, need):
+def _deceleration(v, vl, gap, braking):
+    """The least constant deceleration keeping the host off the vehicle ahead: closing
+    in on it at its speed, or stopping behind where it stops (:mod:`.safety`)."""
+    if gap <= 0.0:
+        return math.inf
+    closing = _nan_to_num((v - vl) * (v - vl) / (2.0 * gap)) if v > vl else 0.0
+    stopping = 0.0
+    if braking > 0.0:
+        stop_dist = vl * vl / (2.0 * braking)
+        stopping = _nan_to_num(v * v / (2.0 * (gap + stop_dist)))
+    return max(closing, stopping)
+
+
+@_inline
+def _need(t, v, a_des, gap, vl, lead_id, n, avail, C, need, late):
     """The required deceleration of each sample (:mod:`.safety`): closing in, or
-    stopping behind a braking lead, its braking read per stretch with one vehicle."""
+    stopping behind a braking lead, its braking read per stretch with one vehicle; and
+    (``late``) the same once the command has ramped from its value ``a_des`` to the
+    deceleration ``avail`` at ISO's jerk limit (half the ramp's time lost)."""
     half = int(C[C_LEAD_HALF])
     ends = np.empty(n, dtype=np.int64)  # the last sample of each sample's stretch
     end = n - 1
@@ -152,29 +169,29 @@ def _need(t, v, gap, vl, lead_id, n, C, need):
         if i > 0 and ids != _ids(gap, vl, lead_id, i - 1):
             start = i
         if ids < 0:
-            need[i] = 0.0
+            need[i] = late[i] = 0.0
             continue
         braking = 0.0
         if ends[i] > start:
             braking = max(_nan_to_num(-window_rate(t, vl, i, start, ends[i], half)), 0.0)
-        dv = v[i] - vl[i]
-        closing = _nan_to_num(dv * dv / (2.0 * gap[i])) if v[i] > vl[i] else 0.0
-        stopping = 0.0
-        if braking > 0.0:
-            stop_dist = vl[i] * vl[i] / (2.0 * braking)
-            stopping = _nan_to_num(v[i] * v[i] / (2.0 * (gap[i] + stop_dist)))
-        need[i] = math.inf if gap[i] <= 0.0 else max(closing, stopping)
+        need[i] = _deceleration(v[i], vl[i], gap[i], braking)
+        jerk = jerk_step(v[i], 1.0, C[C_JLO], C[C_JHI], C[C_VLO], C[C_VHI])
+        lost = 0.0  # s: braking at ``avail`` from now would gain as much as the ramp
+        if math.isfinite(avail[i]) and math.isfinite(jerk) and jerk > 0.0:
+            lost = max(_nan_to_num(a_des[i]) + avail[i], 0.0) / (2.0 * jerk)
+        late[i] = _deceleration(v[i], vl[i], gap[i] - (v[i] - vl[i]) * lost, braking)
 
 
 @_inline
-def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, decel_limit, C, out, need):
+def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, avail, C, out, need, request):
     a = np.empty(n)
+    late = np.empty(n)
     a2 = np.empty(n)
     jerk = np.empty(n)
     smooth(t, v, n, int(C[C_ACCEL_HALF]), a)
     smooth(t, v, n, int(C[C_DECEL_HALF]), a2)
     smooth(t, a, n, 1, jerk)
-    _need(t, v, gap, vl, lead_id, n, C, need)
+    _need(t, v, a_des, gap, vl, lead_id, n, avail, C, need, late)
     dt = t[1] - t[0] if t.shape[0] > 1 else 0.0
     nan = math.nan
     peak = -math.inf
@@ -245,7 +262,8 @@ def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, decel_limit, C, out, ne
             speed_n += 1
             itae_v += t[i] * abs(vi - vset)
         need_max = max(need_max, need[i])
-        over = need[i] > decel_limit
+        over = late[i] > avail[i]
+        request[i] = 1.0 if over else 0.0
         if over and not over_prev:
             tor_count += 1
             if math.isnan(tor):
@@ -295,11 +313,11 @@ def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, decel_limit, C, out, ne
     out[F_SHORT_GAP_AFTER_GRACE_S] = short_after * dt
 
 
-def _figures(t, X, cols, n, vset, decel_limit, C, out, need):
+def _figures(t, X, cols, n, vset, avail, C, out, need, request):
     for b in nb.prange(X.shape[0]):
         x = X[b]
         _row(t, x[:, cols[0]], x[:, cols[1]], x[:, cols[2]], x[:, cols[3]], x[:, cols[4]],
-             x[:, cols[5]], n[b], vset[b], decel_limit[b], C, out[b], need[b])  # fmt: skip
+             x[:, cols[5]], n[b], vset[b], avail[b], C, out[b], need[b], request[b])  # fmt: skip
 
 
 figures_batch = nb.njit(cache=True, nogil=True, error_model="numpy",

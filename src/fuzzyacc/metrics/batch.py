@@ -33,7 +33,7 @@ def _half(t, window: float) -> int:
 
 
 def figures(t, record, cols, n, set_speed, decel_limit, iso, min_time_gap: float = SHORT_TIME_GAP,
-            grace: float = 0.0) -> tuple[dict, np.ndarray]:  # fmt: skip
+            grace: float = 0.0) -> tuple[dict, np.ndarray, np.ndarray]:  # fmt: skip
     """Every figure of :data:`FIGURES` per row (a dict of (B,) arrays; NaN where a
     figure is undefined, 1.0/0.0 for yes/no), and the required deceleration of every
     sample (B, N). ``record`` (B, N, channels) holds the channels at ``cols``: speed
@@ -55,12 +55,15 @@ def figures(t, record, cols, n, set_speed, decel_limit, iso, min_time_gap: float
     C[K.C_VLO], C[K.C_VHI] = iso.speed_low, iso.speed_high
     out = np.empty((b, K.F_N))
     need = np.zeros(X.shape[:2])
+    request = np.zeros(X.shape[:2])
     row = np.broadcast_to
+    limit = np.asarray(decel_limit, dtype=float)
+    avail = row(limit[:, None] if limit.ndim == 1 else limit, X.shape[:2])
     K.figures_batch(t, X, np.asarray(cols, dtype=np.int64),
                     np.ascontiguousarray(row(n, b), np.int64),
                     np.ascontiguousarray(row(set_speed, b), float),
-                    np.ascontiguousarray(row(decel_limit, b), float), C, out, need)  # fmt: skip
-    return {name: out[:, k] for k, name in enumerate(FIGURES)}, need
+                    np.ascontiguousarray(avail, float), C, out, need, request)  # fmt: skip
+    return {name: out[:, k] for k, name in enumerate(FIGURES)}, need, request
 
 
 def smoothed(t, x, n, window: float) -> np.ndarray:
@@ -83,12 +86,13 @@ def time_gap(speed, gap) -> np.ndarray:
         return np.where(np.isfinite(gap) & (v > MOVING), gap / v, np.nan)
 
 
-def of_frame(frame, set_speed: float = np.nan, decel_limit: float = np.inf,
-             iso=None) -> tuple[dict, np.ndarray]:  # fmt: skip
+def of_frame(frame, set_speed: float = np.nan, decel_limit=np.inf,
+             iso=None) -> tuple[dict, np.ndarray, np.ndarray]:  # fmt: skip
     """:func:`figures` of one run's rows (columns of :func:`fuzzyacc.sim.simulate`) as
-    scalars, and its required deceleration (N,); ``iso`` by default the shipped ISO
-    15622 profile (what a figure needs but is not given leaves only the figures that
-    depend on it undefined)."""
+    scalars, its required deceleration and takeover request (N,); ``decel_limit`` m/s²,
+    one or per sample (N,); ``iso`` by default the shipped ISO 15622 profile (what a
+    figure needs but is not given leaves only the figures that depend on it
+    undefined)."""
     if iso is None:
         from ..control.saturation import load_profiles
 
@@ -96,9 +100,9 @@ def of_frame(frame, set_speed: float = np.nan, decel_limit: float = np.inf,
     # a frame of the figures that need no time (the RMS errors) may come without it
     t = frame["t"].to_numpy(dtype=float) if "t" in frame else np.arange(len(frame), dtype=float)
     record = of_columns({c: frame[c] for c in CHANNELS if c in frame}, t.size)
-    got, need = figures(t, record, range(len(CHANNELS)), [t.size], [set_speed],
-                        [decel_limit], iso)  # fmt: skip
-    return {k: x[0] for k, x in got.items()}, need[0]
+    got, need, request = figures(t, record, range(len(CHANNELS)), [t.size], [set_speed],
+                                 np.atleast_1d(decel_limit)[None, :], iso)  # fmt: skip
+    return {k: x[0] for k, x in got.items()}, need[0], request[0]
 
 
 def of_columns(columns: dict, size: int) -> np.ndarray:

@@ -29,7 +29,7 @@ def comfort_metrics(frame, profile, figures=None) -> dict:
     """The checks of the module doc for one run (columns ``t, speed, a_des``);
     ``figures``: the run's :func:`.batch.of_frame` against ``profile``, where the
     caller has it already."""
-    got, _ = figures or B.of_frame(frame, iso=profile)
+    got = (figures or B.of_frame(frame, iso=profile))[0]
     out = picked(got, KEYS)
     out["iso_ok"] = out["iso_decel_ok"] and out["iso_accel_ok"] and out["iso_jerk_ok"]
     return out

@@ -74,5 +74,5 @@ def run_metrics(frame, set_speed: float, figures=None) -> dict:
     """The metrics of one scenario's rows (columns of :func:`fuzzyacc.sim.simulate`),
     ``set_speed`` in m/s; values JSON-ready (None for undefined). ``figures``: the
     run's :func:`.batch.of_frame` where the caller has it already."""
-    got, _ = figures or B.of_frame(frame, set_speed)
+    got = (figures or B.of_frame(frame, set_speed))[0]
     return picked(got, RUN_KEYS)

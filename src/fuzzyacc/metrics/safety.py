@@ -10,9 +10,14 @@ deceleration the situation requires, and takeover requests.
   behind where it will stop, ``v² / (2 (gap + v_lead² / (2 b)))``. Zero with no vehicle
   in lane; at a gap of zero or less, infinite. The lead's braking is read per stretch
   with one vehicle ahead (``lead_id``): a cut-out revealing a slower car is no braking.
-- a **takeover request** is raised where the required deceleration exceeds what the ACC
-  may command (the saturation profile's ``-a_min``): the ACC cannot keep the car safe on
-  its own. ``takeover_request_s`` is the first such time (None if never),
+- a **takeover request** is raised where the ACC cannot keep the car safe on its own:
+  where the required deceleration, once the command has ramped to full braking, exceeds
+  the deceleration it has. It has what it may command (the saturation profile's
+  ``-a_min``), or less where the road cannot give it (:func:`available_deceleration`:
+  the adhesion on the grade under the car). The ramp goes from the command's value to
+  that deceleration at ISO 15622's jerk limit; braking at once would gain what half the
+  ramp's time loses, so the need is that of the gap after the closing speed has run for
+  half the ramp. ``takeover_request_s`` is the first such time (None if never),
   ``takeover_requests`` the start times of each spell (``takeover_request_count`` of
   them).
 """
@@ -24,7 +29,8 @@ import numpy as np
 from . import batch as B
 from .batch import SHORT_TIME_GAP
 
-__all__ = ["SHORT_TIME_GAP", "required_deceleration", "safety_metrics", "spells"]
+__all__ = ["SHORT_TIME_GAP", "available_deceleration", "deceleration_of",
+           "required_deceleration", "safety_metrics", "spells"]  # fmt: skip
 
 
 def required_deceleration(t, speed, gap, lead_speed, lead_id=None) -> np.ndarray:
@@ -33,9 +39,30 @@ def required_deceleration(t, speed, gap, lead_speed, lead_id=None) -> np.ndarray
     v = np.asarray(speed, dtype=float)
     ids = np.zeros(v.size) if lead_id is None else lead_id
     columns = {"speed": v, "gap": gap, "lead_speed": lead_speed, "lead_id": ids}
-    _, need = B.figures(t, B.of_columns(columns, v.size), range(len(B.CHANNELS)), [v.size],
-                        [np.nan], [np.inf], _iso())  # fmt: skip
+    need = B.figures(t, B.of_columns(columns, v.size), range(len(B.CHANNELS)), [v.size],
+                     [np.nan], [np.inf], _iso())[1]  # fmt: skip
     return need[0]
+
+
+def available_deceleration(position, grade, authority: float, adhesion: float,
+                           gravity: float) -> np.ndarray:  # fmt: skip
+    """The deceleration (m/s², > 0) the ACC has at each sample: ``authority`` (what it
+    may command), or less where the tyres cannot give it, ``gravity (adhesion cos θ +
+    sin θ)`` on the grade θ under the car (``grade``: a function of ``position`` (m)
+    giving rise over run; ``adhesion``: the tyres' friction coefficient there)."""
+    theta = np.arctan(np.asarray(grade(np.asarray(position, dtype=float)), dtype=float))
+    road = gravity * (adhesion * np.cos(theta) + np.sin(theta))
+    return np.minimum(authority, np.maximum(road, 0.0))
+
+
+def deceleration_of(scenario, position, authority: float, car=None) -> np.ndarray:
+    """:func:`available_deceleration` of a run of ``scenario`` (its road's grade and
+    adhesion) on ``car`` (a :class:`fuzzyacc.vehicle.Vehicle`; None: the scenario's)."""
+    from ..sim.closed_loop import car_of
+
+    road = (car or car_of(scenario.vehicle)).params.road
+    return available_deceleration(position, scenario.grade_at, authority,
+                                  road.adhesion * scenario.adhesion, road.gravity)  # fmt: skip
 
 
 def _iso():
@@ -54,10 +81,11 @@ def spells(t, flag) -> list[float]:
 def safety_metrics(frame, decel_limit: float, figures=None) -> dict:
     """``time_gap_below_s``, ``max_required_decel``, ``takeover_request_s`` and
     ``takeover_requests`` of one run (columns ``t, speed, gap, lead_speed``);
-    ``decel_limit`` (m/s², positive) is what the ACC may command; ``figures``: the
-    run's :func:`.batch.of_frame` with that limit, where the caller has it already."""
-    got, need = figures or B.of_frame(frame, decel_limit=decel_limit)
-    starts = spells(frame["t"].to_numpy(dtype=float), need > decel_limit)
+    ``decel_limit`` (m/s², positive) is the deceleration the ACC has, one or per sample
+    (:func:`available_deceleration`); ``figures``: the run's :func:`.batch.of_frame`
+    with that limit, where the caller has it already."""
+    got, _, request = figures or B.of_frame(frame, decel_limit=decel_limit)
+    starts = spells(frame["t"].to_numpy(dtype=float), request > 0.0)
     return {
         "time_gap_below_s": float(got["time_gap_below_s"]),
         "max_required_decel": float(got["max_required_decel"]),

@@ -76,7 +76,7 @@ def family_table(path, controller: str = "fuzzy-pid", settings=None):
     rows = []
     for i, s in enumerate(scenarios):
         frame = runs[runs["scenario"] == s.name]
-        got, _ = B.of_frame(frame, set_speed=s.set_speed)
+        got = B.of_frame(frame, set_speed=s.set_speed)[0]
         d0 = policies[s.policy].standstill_gap
         rows.append({"sample": i, **sweep.values(i), **got, **stop_figures(frame, d0)})
     return pd.DataFrame(rows)

@@ -22,7 +22,7 @@ from ..sim.closed_loop import simulate
 from . import batch as B
 from .comfort import comfort_metrics
 from .run import run_metrics
-from .safety import safety_metrics
+from .safety import deceleration_of, safety_metrics
 from .tracking import rms_errors, spacing_tracking, speed_tracking
 
 BATCH = 8  # scenarios per batch at most: the progress a caller sees
@@ -35,15 +35,17 @@ def collision_time(frame) -> float | None:
     return float(frame["t"].to_numpy()[hit[0]]) if hit.size else None
 
 
-def score(frame, scenario, profiles, default_profile: str) -> dict:
-    """Every figure of one scenario's run, JSON-ready."""
+def score(frame, scenario, profiles, default_profile: str, car=None) -> dict:
+    """Every figure of one scenario's run, JSON-ready; ``car`` the
+    :class:`fuzzyacc.vehicle.Vehicle` it ran on where not the scenario's own."""
     ran = profiles[scenario.profile or default_profile]
     out = {"scenario": scenario.name, "profile": ran.name,
            "beyond_authority": scenario.beyond_authority}  # fmt: skip
+    has = deceleration_of(scenario, frame["position"].to_numpy(dtype=float), -ran.a_min, car)
     # one compiled pass gives every figure: set speed, the limit ran and ISO's at once
-    figures = B.of_frame(frame, scenario.set_speed, -ran.a_min, profiles["iso15622"])
+    figures = B.of_frame(frame, scenario.set_speed, has, profiles["iso15622"])
     out.update(run_metrics(frame, scenario.set_speed, figures))
-    out.update(safety_metrics(frame, -ran.a_min, figures))
+    out.update(safety_metrics(frame, has, figures))
     out.update(comfort_metrics(frame, profiles["iso15622"], figures))
     out.update(rms_errors(frame, scenario.set_speed, figures))
     t = frame["t"].to_numpy(dtype=float)

@@ -75,7 +75,7 @@ def run_batch(sweep, indices) -> list[dict]:
                         settings=acc)  # fmt: skip
         for i, s, (_, frame) in zip(members, scenarios, runs.groupby("scenario", sort=False),
                                     strict=True):  # fmt: skip
-            scored = score(frame, s, profiles, spec.profile)
+            scored = score(frame, s, profiles, spec.profile, car)
             rows[i] = {"sample": i, **sweep.values(i), **_kept(scored, spec.metrics)}
     return [rows[i] for i in indices]
 

@@ -70,5 +70,5 @@ def rms_errors(frame, set_speed: float, figures=None) -> dict:
     from . import batch as B
     from .run import picked
 
-    got, _ = figures or B.of_frame(frame, set_speed)
+    got = (figures or B.of_frame(frame, set_speed))[0]
     return picked(got, ("rms_spacing_error_m", "rms_speed_error_kmh"))

@@ -216,7 +216,8 @@ def score_controllers(scenarios, entries: dict, profile: str, constraints) -> ob
             t = frame["t"].to_numpy(dtype=float)
             record = B.of_columns({c: frame[c] for c in B.CHANNELS}, t.size)
             got = score(t, record, [t.size], [s], [-limits[s.profile or profile].a_min], iso,
-                        constraints, range(len(B.CHANNELS)))  # fmt: skip
+                        constraints, range(len(B.CHANNELS)),
+                        frame["position"].to_numpy(dtype=float)[None])  # fmt: skip
             row = {"label": label, "scenario": s.name}
             row.update({k: float(x[0]) for k, x in got.items()})
             row["violations"] = sum(v for k, v in row.items() if k.startswith(VIOLATION))

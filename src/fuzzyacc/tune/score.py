@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..metrics import batch as B
+from ..metrics.safety import deceleration_of
 from ..sim._loop import CHANNELS
 from ..units import ms_to_kmh
 
@@ -27,17 +28,24 @@ SHOWN = ("collision", "min_gap_m", "min_ttc_s", "min_time_gap_s", "rms_jerk",
 VIOLATION = "violation_"  # the prefix of each constraint's violation
 
 
-def score(t, rec, n, scenarios, decel_limit, iso, constraints, cols=None) -> dict:
+def score(t, rec, n, scenarios, decel_limit, iso, constraints, cols=None, position=None) -> dict:
     """Per row of ``rec`` (B, N, channels), recorded at ``t`` with ``n`` samples per
     row in its run: the terms, the violations (``violation_<name>``) and the figures of
     :data:`SHOWN`. ``scenarios`` per row, ``decel_limit`` (B,) m/s² what the ACC may
     command, ``iso`` the ISO 15622 profile, ``constraints`` the tune file's; ``cols``
     where :data:`fuzzyacc.metrics.batch.CHANNELS` lie in ``rec`` (None: the compiled
-    loop's record)."""
+    loop's record, which holds the host's ``position`` too); ``position`` (B, N) m where
+    ``cols`` is given: with it the deceleration the ACC has is the road's where less
+    (:func:`fuzzyacc.metrics.safety.deceleration_of`), as the suite scores it."""
     vset = np.array([s.set_speed for s in scenarios], dtype=float)
     c = constraints
-    cols = [_CH[k] for k in B.CHANNELS] if cols is None else cols
-    f, _ = B.figures(t, rec, cols, n, vset, decel_limit, iso, c.min_time_gap_s, c.cut_in_grace_s)
+    if cols is None:
+        cols, position = [_CH[k] for k in B.CHANNELS], rec[:, :, _CH["position"]]
+    has = np.broadcast_to(np.asarray(decel_limit, dtype=float)[:, None], rec.shape[:2])
+    if position is not None:
+        has = np.stack([deceleration_of(s, x, a) for s, x, a in
+                        zip(scenarios, position, has[:, 0], strict=True)])  # fmt: skip
+    f = B.figures(t, rec, cols, n, vset, has, iso, c.min_time_gap_s, c.cut_in_grace_s)[0]
     f["iso_ok"] = f["iso_decel_ok"] * f["iso_accel_ok"] * f["iso_jerk_ok"]
     out = {
         "itae_spacing": f["itae_spacing"],
