@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -64,6 +65,17 @@ def fuzzylite_tool() -> str:
 @pytest.fixture
 def python_exe() -> str:
     return sys.executable
+
+
+def _default_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.fixture
+def interruptible():
+    """``preexec_fn`` for a child that a test interrupts with SIGINT: a shell's
+    background job inherits SIGINT ignored, and a Python started so never sees it."""
+    return _default_sigint
 
 
 EXCERPT_S = 120.0  # s of platoon 7 the trace tests cut out

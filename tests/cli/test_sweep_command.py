@@ -78,14 +78,15 @@ def test_killed_mid_run_it_resumes_to_the_same_results(tmp_path):
     pd.testing.assert_frame_equal(pd.read_parquet(out), whole)
 
 
-def test_interrupted_it_says_so_in_one_line_and_a_second_sweep_is_refused(tmp_path):
+def test_interrupted_it_says_so_in_one_line_and_a_second_sweep_is_refused(tmp_path, interruptible):
     """Ctrl-C: one line that says how to go on, status 130; while one sweep writes an
     output, a second onto it is refused (it would delete the first's parts)."""
     path = _sweep_file(tmp_path, n=4000, batch=4)  # a minute's run: interrupted long before
     out, parts = tmp_path / "r.parquet", tmp_path / "r.parquet.parts"
     command = [sys.executable, "-m", "fuzzyacc", "sweep", str(path), "--out", str(out)]
     proc = subprocess.Popen(command, env={**os.environ, "CI": "1"}, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=interruptible)  # fmt: skip
     deadline = time.monotonic() + 120
     while not list(parts.glob("part-*.parquet")) and time.monotonic() < deadline:
         time.sleep(0.01)

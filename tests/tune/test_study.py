@@ -85,14 +85,15 @@ def test_a_tune_killed_mid_run_resumes_to_the_uninterrupted_result(small_tune, t
     assert best_a == best_b
 
 
-def test_ctrl_c_stops_a_tune_after_a_generation_and_a_second_is_refused(small_tune, tmp_path):
+def test_ctrl_c_stops_a_tune_after_a_generation_and_a_second_is_refused(small_tune, tmp_path,
+                                                                       interruptible):  # fmt: skip
     """Ctrl-C: the generation in hand is saved to the checkpoint, status 130 and one line
     saying how to go on; while one tune writes a folder, a second onto it is refused."""
     file = small_tune(generations=400)  # minutes: interrupted long before
     out = tmp_path / "t"
     command = [sys.executable, "-m", "fuzzyacc", "tune", str(file), "--out", str(out)]
     proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                            text=True)  # fmt: skip
+                            text=True, preexec_fn=interruptible)  # fmt: skip
     deadline = time.monotonic() + 300
     while _checkpointed(out / "checkpoint.json") < 1 and time.monotonic() < deadline:
         assert proc.poll() is None, "the tune ended before it could be interrupted"
