@@ -102,13 +102,31 @@ def _run_sweep(sweep, out: Path, resume: bool, client, progress, check):
         sent = client.scatter(sweep, broadcast=True)
         futures = {client.submit(run_batch, sent, batches[k], pure=False): k for k in todo}
         for future in as_completed(futures):
-            store(futures[future], future.result())  # a finished batch is saved first
+            store(futures[future], _result(future, finished))  # saved before Ctrl-C
             check()
     check()  # every part is saved: a resume only gathers them
     frames = [pd.read_parquet(parts / f"part-{k:06d}.parquet") for k in range(len(batches))]
     table = pd.concat(frames, ignore_index=True).sort_values("sample", ignore_index=True)
     write_parquet(table, out)
     return table
+
+
+def _result(future, finished: int):
+    """A batch's rows from the cluster; where the cluster failed (its scheduler lost,
+    no worker left, a worker killed time and again), one line saying so, the batches
+    finished kept. What a batch raised itself is raised as it is."""
+    from distributed.comm import CommClosedError
+    from distributed.scheduler import KilledWorker, NoValidWorkerError
+    from distributed.utils import CancelledError
+
+    try:
+        return future.result()
+    except (CancelledError, CommClosedError, KilledWorker, NoValidWorkerError,
+            TimeoutError) as err:  # fmt: skip
+        reason = getattr(err, "reason", None) or (str(err).splitlines() or [""])[0].strip()
+        raise SweepError(f"the Dask cluster failed ({type(err).__name__}: {reason}); the "
+                         f"{finished} samples finished are kept: go on with --resume"
+                         ) from None  # fmt: skip
 
 
 def save_worst(sweep, table, folder) -> list[Path]:

@@ -1,11 +1,13 @@
 """`fuzzyacc sweep`: Parquet results, the failure summary and the worst cases as files
-that run again; a sweep killed mid-run resumes to the same results; a two-worker Dask
-cluster gives the same results as this process."""
+that run again; a sweep killed or interrupted mid-run resumes to the same results; a
+two-worker Dask cluster gives the same results as this process, and one that loses its
+scheduler or its workers says so in one line."""
 
 from __future__ import annotations
 
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -134,6 +136,55 @@ def test_a_two_worker_local_cluster_gives_the_same_results(tmp_path):
             assert len(client.scheduler_info()["workers"]) == 2
             there = run_sweep(load_sweep(path), tmp_path / "there.parquet", client=client)
     pd.testing.assert_frame_equal(here, there)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.parametrize("lost", ["scheduler", "worker"])
+def test_a_cluster_lost_mid_run_is_one_line_and_the_batches_done_resume(tmp_path, lost):
+    """The scheduler killed, or the only worker (the scheduler failing tasks that wait
+    5 s for one): status 2, one line, no traceback; the parts finished are kept and a
+    resume here ends as a run never stopped."""
+    pytest.importorskip("dask.distributed")
+    port = _free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    scheduler = subprocess.Popen([sys.executable, "-m", "dask", "scheduler", "--host",
+                                  "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                                 env={**os.environ,
+                                      "DASK_DISTRIBUTED__SCHEDULER__NO_WORKERS_TIMEOUT": "5s"},
+                                 **quiet)  # fmt: skip
+    worker = subprocess.Popen([sys.executable, "-m", "dask", "worker", address, "--nthreads",
+                               "1", "--no-nanny", "--no-dashboard"], **quiet)  # fmt: skip
+    try:
+        path = _sweep_file(tmp_path, n=200, batch=4)
+        out, parts = tmp_path / "r.parquet", tmp_path / "r.parquet.parts"
+        proc = subprocess.Popen([sys.executable, "-m", "fuzzyacc", "sweep", str(path), "--out",
+                                 str(out), "--scheduler", address], env={**os.environ, "CI": "1"},
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                text=True)  # fmt: skip
+        deadline = time.monotonic() + 180
+        while len(list(parts.glob("part-*.parquet"))) < 2 and time.monotonic() < deadline:
+            assert proc.poll() is None, proc.stderr.read()
+            time.sleep(0.05)
+        (scheduler if lost == "scheduler" else worker).kill()
+        _, err = proc.communicate(timeout=120)
+    finally:
+        for p in (scheduler, worker):
+            p.kill()
+            p.wait()
+    assert proc.returncode == 2, err
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith("fuzzyacc: error: the Dask cluster failed (") and err.endswith(
+        "finished are kept: go on with --resume\n"), err  # fmt: skip
+    kept = len(list(parts.glob("part-*.parquet")))
+    assert 2 <= kept < 50 and not out.exists()
+    resumed = run_sweep(load_sweep(path), out, resume=True)
+    pd.testing.assert_frame_equal(resumed, run_sweep(load_sweep(path), tmp_path / "w.parquet"))
 
 
 def test_every_metric_a_sample_can_keep_is_a_figure_of_the_suite(tmp_path):

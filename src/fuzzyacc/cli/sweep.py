@@ -3,6 +3,7 @@ this process or on a Dask cluster."""
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 from ..errors import require
@@ -19,6 +20,11 @@ def _client(args):
         return None
     require("distributed", "scale", "a sweep on a Dask cluster")
     from dask.distributed import Client, LocalCluster
+
+    # Dask logs each lost connection with its traceback; what failed is said in one line
+    # (runner: the cluster failed; go on with --resume)
+    for name in [n for n in logging.root.manager.loggerDict if n.startswith("distributed")]:
+        logging.getLogger(name).setLevel(logging.CRITICAL)  # Dask's config sets each own
 
     if args.scheduler:
         try:
