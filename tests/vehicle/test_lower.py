@@ -60,3 +60,19 @@ def test_coasting_table_is_uniform_and_indexed_as_searched(car):
     x = np.concatenate([np.random.default_rng(0).uniform(-10, 1010, 5000), wt])
     got = np.array([interp_uniform(v, wt, table) for v in x])
     np.testing.assert_allclose(got, np.interp(x, wt, torque), rtol=0, atol=1e-9)
+
+
+def test_on_a_slippery_road_the_brakes_reach_the_adhesion_limit(car):
+    """Past the first axle's limit that axle slides and only the other's brake adds
+    force: the pressure goes on rising until the car decelerates as asked, or at what
+    the tyres give, ``g (mu cos θ + sin θ)``, with the drag, on ice downhill (before, the
+    brake gains alone: 2.66 of the 3.09 m/s² such tyres give)."""
+    mu, grade = car.params.road.adhesion * 0.475, -0.088
+    theta = np.arctan(grade)
+    road = car.params.road.gravity * (mu * np.cos(theta) + np.sin(theta))
+    run = car.follow(car.initial_state(3, 25.0), [-3.0, -3.5, -3.0], 3.0,
+                     grade=[0.0, grade, 0.0], adhesion=[0.4, 0.475, 1.0])  # fmt: skip
+    settled = run["acceleration"][:, run.t > 1.5].mean(axis=1)
+    assert settled[0] == pytest.approx(-3.0, abs=0.05)  # 3.3 given: as asked
+    assert -3.45 < settled[1] < -0.97 * road  # the tyres' limit (and drag): not the ask
+    assert settled[2] == pytest.approx(-3.0, abs=0.05)  # a road that grips

@@ -168,7 +168,8 @@ def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv
     for _ in range(sub):
         for b in range(lo, hi):
             j = b - lo
-            th, pc = L.lower_step(b, a_des[j], Cl, S, I, dt, lv, pv, maps, coast)
+            th, pc = L.lower_step(b, a_des[j], Cl, S, I, dt, lv, pv, maps, coast,
+                                  W[W_GRADE, j], mu[b])  # fmt: skip
             P.plant_step(b, S, I, Q, O, th, pc, W[W_GRADE, j], mu[b], dt, pv, maps)
 
 

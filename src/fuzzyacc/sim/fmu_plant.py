@@ -40,7 +40,7 @@ def run_fmu_plant(scenario, controller: str = "fuzzy-pid", control_dt: float = 0
             a_des = np.asarray(ctrl.step(*sensed), dtype=float)
             pedals = {}
             if spec.needs_lower:
-                th, pb = bt.car.command(bt.state, a_des, control_dt)
+                th, pb = bt.car.command(bt.state, a_des, control_dt, scenario.grade_at(x), mu)
                 pedals = {"throttle": th, "brake_pressure": pb}
             record_command(bt.rec, i, every, sensing, {
                 "a_des": a_des, "d_safe": ctrl.d_safe, "following": ctrl.following,

@@ -12,6 +12,8 @@ An integral term on the acceleration error absorbs what the model does not know
 
 from __future__ import annotations
 
+import math
+
 import numba as nb
 
 from ._plant import (
@@ -23,20 +25,25 @@ from ._plant import (
     P_CRR,
     P_FD,
     P_FD_EFF,
+    P_FRONT_SHARE,
     P_G,
+    P_H_SHARE,
     P_IDLE,
     P_IDLE_GAIN,
     P_IDLE_MAX,
     P_INV_R,
     P_JE,
     P_MASS,
+    P_MU,
     P_PMAX,
     P_R,
+    P_REAR_SHARE,
     P_RHO,
     PER_V_ROLL,
     S_A,
     S_V,
     S_WE,
+    V_STOP,
     converter,
     drag_torque,
     driveline_mass,
@@ -70,8 +77,11 @@ def lower_step(
     pv,
     maps,
     coast,
+    grade,
+    mu_scale,
 ):
-    """Throttle (0..1) and brake pressure command (MPa) for car ``b`` to follow ``a_des``.
+    """Throttle (0..1) and brake pressure command (MPa) for car ``b`` to follow ``a_des``
+    on ``grade`` (rise over run) with the tyres' adhesion ``mu_scale`` times the car's.
 
     ``maps`` are the plant's tables (:func:`model._pack`), ``coast`` the open converter's
     settled coasting torque against turbine speed (a uniform grid)."""
@@ -114,7 +124,7 @@ def lower_step(
     C[b, C_BRAKING] = 1.0 if braking else 0.0
     if braking:
         f_brake = max(m_eff * (a_coast - a_cmd), 0.0)
-        return 0.0, min(f_brake / (pv[P_BRAKE_F] + pv[P_BRAKE_R]), pv[P_PMAX])
+        return 0.0, min(brake_pressure(b, f_brake, S, grade, mu_scale, pv), pv[P_PMAX])
 
     t_axle = (m_eff * a_cmd + f_road) * pv[P_R]
     t_in = t_axle / ratio / (eff if t_axle >= 0.0 else 1.0 / eff) + drag_torque(wt, pv)
@@ -129,6 +139,30 @@ def lower_step(
     full, _, closed, _ = engine_curves(we, eng_x, eng_map)
     throttle = (t_engine - closed) / (full - closed)
     return min(max(throttle, 0.0), 1.0), 0.0
+
+
+@_step
+def brake_pressure(b, f_brake, S, grade, mu_scale, pv):
+    """The pressure (MPa) whose brake force on the road is ``f_brake`` (N): the brakes'
+    gains, up to the first axle's adhesion limit (its load with the last step's load
+    transfer, as the plant's); past it that axle slides at its limit and only the
+    other's brake adds force, up to its own limit (beyond both, the least pressure that
+    reaches them). On a road that grips, the first case: the gains alone; so at rest,
+    where the brakes hold rather than slide."""
+    k_front, k_rear = pv[P_BRAKE_F], pv[P_BRAKE_R]
+    if S[b, S_V] <= V_STOP:
+        return f_brake / (k_front + k_rear)
+    weight = pv[P_MASS] * pv[P_G] / math.sqrt(1.0 + grade * grade)
+    shift = pv[P_MASS] * S[b, S_A] * pv[P_H_SHARE]
+    mu = pv[P_MU] * mu_scale
+    p_front = mu * max(weight * pv[P_FRONT_SHARE] - shift, 0.0) / k_front  # axle slides
+    p_rear = mu * max(weight * pv[P_REAR_SHARE] + shift, 0.0) / k_rear
+    p_first = min(p_front, p_rear)
+    if f_brake <= (k_front + k_rear) * p_first:
+        return f_brake / (k_front + k_rear)
+    k_other = k_rear if p_front < p_rear else k_front
+    extra = (f_brake - (k_front + k_rear) * p_first) / k_other
+    return min(p_first + extra, max(p_front, p_rear))
 
 
 @_fn

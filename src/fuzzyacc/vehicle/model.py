@@ -261,14 +261,16 @@ class Vehicle:
         _step_batch(state.S, state.I, state.Q, state.O, *args, dt, self._pv(dt), self.maps)
         return state
 
-    def command(self, state: VehicleState, a_des, dt: float = DEFAULT_DT):
-        """Lower controller: throttle and brake pressure command for ``a_des`` (m/s²)."""
+    def command(self, state: VehicleState, a_des, dt: float = DEFAULT_DT, grade=0.0,
+                adhesion=1.0):  # fmt: skip
+        """Lower controller: throttle and brake pressure command for ``a_des`` (m/s²) on
+        ``grade`` (rise over run) with ``adhesion`` (a factor of the road's)."""
         b = state.S.shape[0]
-        a = np.broadcast_to(np.asarray(a_des, dtype=float), (b,))
+        a, g, mu = (np.broadcast_to(np.asarray(x, dtype=float), (b,))
+                    for x in (a_des, grade, adhesion))  # fmt: skip
         th, pb = np.empty(b), np.empty(b)
-        _command_batch(
-            a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), self.maps, self.coast, th, pb
-        )
+        _command_batch(a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), self.maps,
+                       self.coast, g, mu, th, pb)  # fmt: skip
         return th, pb
 
     # -- whole runs -------------------------------------------------------------------
@@ -503,6 +505,8 @@ def _command_batch(
     pv,
     maps,
     coast,
+    grade,
+    adhesion,
     th,
     pb,
 ):
@@ -518,6 +522,8 @@ def _command_batch(
             pv,
             maps,
             coast,
+            grade[b],
+            adhesion[b],
         )
 
 
@@ -536,7 +542,8 @@ def _run_chunk(ch, S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, close
             th = throttle[b, k]
             pc = brake[b, k]
             if closed:
-                th, pc = L.lower_step(b, a_des[b, k], C, S, I, dt, lv, pv, maps, coast)
+                th, pc = L.lower_step(b, a_des[b, k], C, S, I, dt, lv, pv, maps, coast,
+                                      grade[b, k], adhesion[b, k])  # fmt: skip
             K.plant_step(b, S, I, Q, O, th, pc, grade[b, k], adhesion[b, k], dt, pv, maps)
             if (k + 1) % every == 0:
                 _record(rec[b, (k + 1) // every - 1], S, I, O, b, th, pc, a_des[b, k])
