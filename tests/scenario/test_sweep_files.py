@@ -87,3 +87,19 @@ def test_mistakes_get_one_line_naming_the_field(tmp_path, change, message):
         load_sweep(path)
     text = str(err.value)
     assert str(path) in text and message in text and "\n" not in text
+
+
+def test_the_fuzz_file_draws_its_wide_ranges_onto_the_scenarios():
+    """``examples/fuzz.yaml`` (bench/fuzz.py's): 100,000 draws, each landing on its
+    scenario's road, lead and host."""
+    from pathlib import Path
+
+    sweep = load_sweep(Path(__file__).parents[2] / "examples" / "fuzz.yaml")
+    assert len(sweep) == 100_000
+    adhesion = sweep.table["scenario.road.adhesion"]
+    assert adhesion.min() >= 0.3 and adhesion.max() <= 1.0 and np.ptp(adhesion) > 0.65
+    s, values = sweep.scenario(12), sweep.values(12)
+    assert s.adhesion == values["scenario.road.adhesion"]
+    assert s.road_grade == [pytest.approx(values["scenario.road.grade_pct"] / 100)]
+    assert s.speed0 == pytest.approx(values["scenario.host.speed_kmh, scenario.host.set_speed_kmh"]
+                                     / 3.6)  # fmt: skip
