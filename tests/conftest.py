@@ -1,4 +1,5 @@
-"""Shared fixtures: the peer environment (.venv-peers) and Debian's fuzzylite tool."""
+"""Shared fixtures: the peer environment (.venv-peers), Debian's fuzzylite tool, the
+OpenACC excerpts and an offline Chromium working in a report."""
 
 from __future__ import annotations
 
@@ -143,3 +144,97 @@ def pair_excerpts(tmp_path) -> list[Path]:
 def raw_openacc(tmp_path) -> Path:
     """Platoon 7's first EXCERPT_S seconds as a raw OpenACC file."""
     return write_raw_openacc(tmp_path / "ASta_040719_platoon7.csv")
+
+
+def _offline_chromium():
+    """Headless Chromium with every request off the machine blocked and every request
+    logged; skips where Debian's chromium and chromium-driver are missing."""
+    driver_exe = shutil.which("chromedriver")
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    if not driver_exe or not browser:
+        pytest.skip(
+            "Debian's chromium and chromium-driver are missing (make test installs them as root)"
+        )
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = browser
+    for flag in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
+                 "--window-size=1400,1000", "--host-resolver-rules=MAP * ~NOTFOUND"):  # fmt: skip
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+    driver = webdriver.Chrome(service=Service(driver_exe), options=options)
+    driver.execute_cdp_cmd("Network.enable", {})
+    driver.execute_cdp_cmd("Network.setBlockedURLs",
+                           {"urls": ["http://*", "https://*", "ws://*", "wss://*"]})  # fmt: skip
+    return driver
+
+
+def _work_in_report(driver, report: Path, legend_entry: str) -> None:
+    """What a user does in an interactive report, each step asserted: the summary table
+    is there; a marked (failing) row's click opens its scenario, whose figure draws;
+    ``legend_entry``'s click hides its traces in every panel; a drag zooms the top panel
+    and every panel's time axis follows; no request leaves the page, no console error."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    driver.get(report.as_uri())
+    rows = driver.find_elements(By.CSS_SELECTOR, "table.summary tr.link")
+    assert rows, "no summary table"
+    marked = [r for r in rows if r.find_elements(By.CSS_SELECTOR, "td.fail, td.warn")]
+    assert marked, "no failing row to click"
+    target = marked[0].get_attribute("data-target")
+    marked[0].click()
+    assert driver.execute_script("return location.hash") == f"#{target}"
+    plot = driver.find_element(By.ID, target).find_element(By.CSS_SELECTOR, ".plot")
+    WebDriverWait(driver, 60).until(lambda _: "js-plotly-plot" in plot.get_attribute("class"))
+
+    entries = plot.find_elements(By.CSS_SELECTOR, "g.legend g.traces")
+    names = [e.find_element(By.CSS_SELECTOR, "text.legendtext").text for e in entries]
+    assert legend_entry in names, names
+    entries[names.index(legend_entry)].find_element(By.CSS_SELECTOR, "rect.legendtoggle").click()
+    script = ("return arguments[0].data.filter(t => (t.legendgroup || t.name) === "
+              "arguments[1]).map(t => t.visible);")  # fmt: skip
+    # plotly waits out its double-click delay before it toggles
+    WebDriverWait(driver, 10).until(
+        lambda _: set(driver.execute_script(script, plot, legend_entry)) == {"legendonly"}
+    )
+    marks = driver.execute_script("return arguments[0]._fullLayout.shapes.filter(s => "
+                                  "s.legendgroup === arguments[1]).map(s => s.visible);",
+                                  plot, legend_entry)  # fmt: skip
+    assert all(v == "legendonly" for v in marks), marks  # its collision marks go with it
+
+    before = driver.execute_script("return arguments[0]._fullLayout.xaxis.range.slice();", plot)
+    drag = plot.find_element(By.CSS_SELECTOR, "g.draglayer g.xy rect.nsewdrag")
+    width = drag.size["width"]
+    (ActionChains(driver).move_to_element_with_offset(drag, -int(0.3 * width), 0)
+     .click_and_hold().move_by_offset(int(0.15 * width), 0).move_by_offset(int(0.15 * width), 0)
+     .release().perform())  # fmt: skip
+    script = ("const l = arguments[0]._fullLayout; return Object.keys(l).filter("
+              "k => /^xaxis[0-9]*$/.test(k)).map(k => l[k].range);")  # fmt: skip
+    WebDriverWait(driver, 10).until(lambda _: driver.execute_script(script, plot)[0] != before)
+    ranges = driver.execute_script(script, plot)
+    assert len(ranges) >= 2
+    span = before[1] - before[0]
+    assert ranges[0][1] - ranges[0][0] < 0.5 * span, (before, ranges)  # zoomed in
+    assert all(r == ranges[0] for r in ranges), ranges  # the linked axes followed
+
+    errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    assert errors == []
+    sent = [json.loads(e["message"])["message"] for e in driver.get_log("performance")]
+    urls = [m["params"]["request"]["url"] for m in sent
+            if m["method"] == "Network.requestWillBeSent"]  # fmt: skip
+    assert urls and all(u.startswith(("file:", "data:", "blob:")) for u in urls), urls
+
+
+@pytest.fixture
+def work_in_report():
+    """``work_in_report(path, legend_entry)``: :func:`_work_in_report` in a fresh
+    offline Chromium."""
+    driver = _offline_chromium()
+    try:
+        yield lambda report, entry: _work_in_report(driver, report, entry)
+    finally:
+        driver.quit()

@@ -4,13 +4,16 @@ bad input gets one line and status 2, nothing written."""
 
 from __future__ import annotations
 
+import html
 import json
+import re
 
 import pytest
 
 from fuzzyacc.cli import main
 from fuzzyacc.control.registry import names
 from fuzzyacc.figures import METRIC_KEYS
+from fuzzyacc.metrics.catalogue import label
 from fuzzyacc.metrics.controllers import METRICS, totals, winners
 from fuzzyacc.scenario.library import GROUPS
 
@@ -40,13 +43,25 @@ def test_json_lines_one_per_scenario_and_controller(compared):
 def test_report_has_the_families_the_winners_and_every_overlay(compared):
     _, report = compared
     text = report.read_text()
-    assert "<script" not in text and "https://" not in text
-    for family in ("Safety", "Comfort", "Tracking", "Totals"):
+    markup = re.sub(r"<script.*?</script>", "", text, flags=re.S)  # the page, scripts out
+    assert re.search(r"<script[^>]*\bsrc=", text) is None and "<img" not in markup
+    for family in ("Safety", "Comfort", "Tracking", "Totals", "Status"):
         assert f"<h2>{family}</h2>" in text
     for metric in METRICS:
-        assert f"<h3>{metric}</h3>" in text
-    assert text.count("data:image/png;base64,") == len(GROUPS["paper"])
-    assert "<b>" in text and "step_cost_us" in text
+        assert f'<h3 title="{metric}">{html.escape(label(metric))}</h3>' in text
+    assert "<b>" in text and "Step cost (µs)" in text
+    for name in GROUPS["paper"]:
+        assert f'<section id="s-{name}">' in text
+    specs = re.findall(r'<script type="application/json" id="spec-[^"]+">(.*?)</script>', text)
+    assert len(specs) == len(GROUPS["paper"])
+    for spec in map(json.loads, specs):
+        groups = {t.get("legendgroup") for t in spec["data"]}
+        assert set(names()) <= groups  # one legend entry per controller toggles it
+
+
+def test_a_user_works_in_the_comparison_offline(compared, work_in_report):
+    _, report = compared
+    work_in_report(report, "pid")
 
 
 def test_winners_and_totals_by_hand():
@@ -58,7 +73,7 @@ def test_winners_and_totals_by_hand():
         {"scenario": "b", "controller": "x", "min_gap_m": None, "collision": True},
         {"scenario": "b", "controller": "y", "min_gap_m": -1.0, "collision": True},
     ])  # fmt: skip
-    assert winners(table, "min_gap_m") == {"a": ["y"], "b": ["y"]}
+    assert winners(table, "min_gap_m") == {"a": ["y"], "b": []}  # a collision wins nothing
     assert winners(table, "collision") == {"a": ["x", "y"], "b": []}
     for k in METRICS:
         if k not in table:

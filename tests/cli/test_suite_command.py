@@ -1,16 +1,20 @@
 """`fuzzyacc suite standard`: every scenario within ACC's authority without a collision,
-a takeover request before any collision beyond it; the JSON, and the HTML report as
-headless Chromium renders it. And the broken-file corpus: one line, status 2."""
+a takeover request before any collision beyond it; the JSON, and the interactive HTML
+report, worked in by an offline headless Chromium. And the broken-file corpus: one line,
+status 2."""
 
 from __future__ import annotations
 
+import base64
 import json
-import shutil
+import re
 
+import numpy as np
 import pytest
 
 from fuzzyacc.cli import main
 from fuzzyacc.figures import METRIC_KEYS
+from fuzzyacc.metrics.status import rank, severity, status
 from fuzzyacc.scenario.library import GROUPS
 
 
@@ -48,43 +52,62 @@ def test_json_keys(suite):
         assert need <= set(r), need - set(r)
 
 
-def test_the_report_is_self_contained_and_has_every_figure(suite):
+def _specs(text: str) -> dict:
+    """Each interactive figure's plotly.js specification in a report, by its key."""
+    found = re.findall(r'<script type="application/json" id="spec-([^"]+)">(.*?)</script>', text)
+    return {key: json.loads(body) for key, body in found}
+
+
+def _decoded(typed: dict) -> np.ndarray:
+    assert typed["dtype"] == "f4"
+    return np.frombuffer(base64.b64decode(typed["bdata"]), dtype="<f4")
+
+
+def test_the_report_is_self_contained_worst_first_with_every_figure(suite):
     rows, report = suite
     text = report.read_text()
-    assert "<script" not in text and "http://" not in text and "https://" not in text
-    assert text.count("data:image/png;base64,") == len(rows)
+    # plotly.js inline, nothing to fetch: no script, style or image from elsewhere
+    markup = re.sub(r"<script.*?</script>", "", text, flags=re.S)  # the page, scripts out
+    assert re.search(r"<script[^>]*\bsrc=", text) is None and "<link" not in markup
+    assert re.search(r"""(src|href)=["']?(https?:)?//""", markup) is None
+    assert "<img" not in markup  # figures are drawn, not embedded pictures
+    summary = text[text.index('<table class="summary">') : text.index("</table>")]
+    order = re.findall(r'data-target="s-([^"]+)"', summary)
+    assert sorted(order) == sorted(r["scenario"] for r in rows)
+    by_name = {r["scenario"]: r for r in rows}
+    ranks = [rank(by_name[name]) for name in order]
+    assert ranks == sorted(ranks) and ranks[0] < ranks[-1]  # worst first, not all alike
+    specs = _specs(text)
+    assert len(specs) == len(rows)
     for r in rows:
-        assert f'id="{r["scenario"]}"' in text
+        assert f'<section id="s-{r["scenario"]}">' in text
+        assert f'<td class="{severity(r)}">{status(r)}</td>' in summary
+    for spec in specs.values():
+        for trace in spec["data"]:
+            x, y = _decoded(trace["x"]), _decoded(trace["y"])
+            assert x.size == y.size and np.all(np.diff(x) > 0)
+    collided = [k for k, r in enumerate(rows) if r["collision_s"] is not None]
+    assert collided  # the suite's beyond-authority cases, marked in their figures
+    for k in collided:
+        notes = [a["text"] for a in specs[str(k)]["layout"]["annotations"]]
+        assert "collision" in notes and "takeover request" in notes
 
 
-def test_the_report_renders_in_headless_chromium(suite):
-    driver_exe = shutil.which("chromedriver")
-    browser = shutil.which("chromium") or shutil.which("chromium-browser")
-    if not driver_exe or not browser:
-        pytest.skip(
-            "Debian's chromium and chromium-driver are missing (make test installs them as root)"
-        )
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
+def test_a_user_works_in_the_report_offline(suite, work_in_report):
+    _, report = suite
+    work_in_report(report, "vehicle ahead")
 
-    rows, report = suite
-    options = webdriver.ChromeOptions()
-    options.binary_location = browser
-    for flag in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu"):
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(driver_exe), options=options)
-    try:
-        driver.get(report.as_uri())
-        images = driver.execute_script(
-            "return Array.from(document.images).map(i => [i.complete, i.naturalWidth]);"
-        )
-        errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
-    finally:
-        driver.quit()
-    assert len(images) == len(rows)
-    assert all(done and width > 100 for done, width in images)
-    assert errors == []
+
+def test_the_report_has_a_progress_callback(suite):
+    from fuzzyacc.metrics.suite import run_suite
+    from fuzzyacc.report.suite import suite_report
+    from fuzzyacc.scenario.library import resolve
+
+    cases = resolve("paper")
+    runs, rows = run_suite([s for s, _ in cases])
+    calls = []
+    suite_report("t", "h", cases, runs, rows, progress=lambda *a: calls.append(a))
+    assert calls == [(k + 1, len(rows)) for k in range(len(rows))]
 
 
 def _corpus(tmp_path) -> dict:

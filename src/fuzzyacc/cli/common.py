@@ -8,11 +8,12 @@ import json
 import os
 import sys
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
-from ..atomic import atomic_path
+from ..atomic import atomic_path, write_text
 from ..control.settings import DEFAULT_PROFILE, PROFILES
 from ..errors import did_you_mean
 from ..report.html import cell
@@ -74,6 +75,32 @@ def json_and_report(args) -> tuple[Path | None, Path | None]:
     return check_output("--json", args.json), check_output("--report", args.report)
 
 
+def trace_argument(p) -> None:
+    p.add_argument("--trace", metavar="DIR", dest="trace_out",
+                   help="write the time series to DIR: runs.csv, and runs.parquet where "
+                   "the scale extra is installed")  # fmt: skip
+
+
+def write_trace(folder: Path, frame, controller: str | None = None) -> None:
+    """The run's time series (every channel at full resolution, SI units, a row per
+    record step of each scenario) as ``folder/runs.csv``, and as ``runs.parquet`` where
+    pyarrow (the ``scale`` extra) is installed; a ``controller`` column where the frame
+    has none."""
+    from ..errors import has_module
+
+    if controller is not None and "controller" not in frame:
+        frame = frame.assign(controller=controller)
+    write_text(folder / "runs.csv", frame.to_csv(index=False))
+    written = ["runs.csv"]
+    if has_module("pyarrow"):
+        with atomic_path(folder / "runs.parquet") as tmp:
+            frame.to_parquet(tmp, index=False)
+        written.append("runs.parquet")
+    else:
+        written.append("no Parquet without the scale extra: pip install 'fuzzyacc[scale]'")
+    print(f"wrote the time series to {folder}/ ({'; '.join(written)})")
+
+
 def save_figure(fig, path: Path, dpi: int = 110) -> None:
     """Write a matplotlib figure atomically."""
     with atomic_path(path) as tmp:
@@ -122,6 +149,18 @@ def progress(total_label: str, unit: str | None = None):
     task = bar.add_task(total_label, total=None)
     bar.start()
     return bar, lambda done, total: bar.update(task, completed=done, total=total)
+
+
+@contextmanager
+def showing_progress(total_label: str, unit: str | None = None):
+    """:func:`progress`'s callback (None where no bar is shown) for a ``with`` block; the
+    bar goes when the block ends, however it ends."""
+    bar, update = progress(total_label, unit)
+    try:
+        yield update
+    finally:
+        if bar is not None:
+            bar.stop()
 
 
 def profile_argument(p) -> None:

@@ -6,7 +6,15 @@ from ..atomic import write_text
 from ..control.settings import POLICIES
 from ..report.html import cell
 from ..units import kmh_to_ms, ms_to_kmh
-from .common import UserError, controller_arguments, json_and_report, json_lines
+from .common import (
+    UserError,
+    check_output,
+    controller_arguments,
+    json_and_report,
+    json_lines,
+    trace_argument,
+    write_trace,
+)
 
 FREQUENCIES_HZ = (0.01, 0.02, 0.04, 0.07, 0.1, 0.2, 0.4)
 
@@ -36,6 +44,7 @@ def cmd_replay(args) -> None:
     from ..scenario.recorded import resolve_traces
 
     json_out, report = json_and_report(args)
+    series = check_output("--trace", args.trace_out, folder=True)
     traces = resolve_traces(args.trace, **_trace_options(args))
     results = replay(traces, _set_speed(args), args.policy, **_run_options(args))
     rows = []
@@ -63,6 +72,11 @@ def cmd_replay(args) -> None:
         heading = f"controller {args.controller}, saturation profile {args.profile}"
         write_text(report, replay_report(results, heading))
         print(f"wrote {report}")
+    if series:
+        import pandas as pd
+
+        write_trace(series, pd.concat([r.frame for r in results], ignore_index=True),
+                    args.controller)  # fmt: skip
 
 
 def cmd_platoon(args) -> None:
@@ -71,6 +85,7 @@ def cmd_platoon(args) -> None:
     from ..scenario.recorded import resolve_platoon
 
     json_out, report = json_and_report(args)
+    series = check_output("--trace", args.trace_out, folder=True)
     if not 1 <= args.cars <= 50:
         raise UserError(f"--cars: must be 1 to 50, got {args.cars}")
     trace = resolve_platoon(args.trace, **_trace_options(args))
@@ -97,6 +112,8 @@ def cmd_platoon(args) -> None:
                    f"{args.policy}) behind the recorded head of {trace.name}")  # fmt: skip
         write_text(report, platoon_report(result, trace, heading, response))
         print(f"wrote {report}")
+    if series:
+        write_trace(series, result["frame"], args.controller)
 
 
 def _ratios(values) -> str:
@@ -135,6 +152,7 @@ def _arguments(p) -> None:
     p.add_argument("--json", help="write the results as JSON Lines")
     p.add_argument("--report", help="write an HTML report (self-contained)")
     controller_arguments(p)
+    trace_argument(p)
     p.add_argument("--policy", default="constant-time-gap", choices=POLICIES,
                    help="safe-distance policy (default: constant-time-gap)")  # fmt: skip
     p.add_argument(

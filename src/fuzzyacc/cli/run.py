@@ -10,6 +10,8 @@ from .common import (
     markdown,
     save_figure,
     text_table,
+    trace_argument,
+    write_trace,
 )
 
 SHOWN = ("scenario", "peak_speed_kmh", "min_speed_kmh", "final_speed_kmh", "time_to_target_s",
@@ -22,12 +24,14 @@ def cmd_run(args) -> None:
     from ..control.saturation import load_profiles
     from ..control.settings import load_settings
     from ..metrics.reference import figures, reference_table
+    from ..metrics.suite import score
     from ..report.run import run_figure
     from ..scenario.library import resolve
     from ..sim.closed_loop import simulate
 
     json_out = check_output("--json", args.json)
     out = check_output("--out", args.out, folder=True)
+    trace = check_output("--trace", args.trace_out, folder=True)
     cases = resolve(args.scenario)  # every file is checked before anything is written
     settings = load_settings(args.settings)
     profiles = load_profiles(settings)
@@ -58,15 +62,17 @@ def cmd_run(args) -> None:
             )
             frame = runs[runs["scenario"] == scenario.name]
             ran = scenario.profile or args.profile
-            fig = run_figure(frame, scenario, f"{title}: {args.controller}, {ran}", profiles[ran])
+            row = score(frame, scenario, profiles, args.profile)  # its collision, takeovers
+            fig = run_figure(frame, scenario, f"{title}: {args.controller}, {ran}", profiles[ran],
+                             row=row)  # fmt: skip
             save_figure(fig, out / f"{stem}.png")
         write_text(out / "metrics.csv", metrics.to_csv(index=False))
         if len(table):
             write_text(out / "reference.csv", table.to_csv(index=False))
             write_text(out / "reference.md", markdown(table))
-        if args.trace:
-            write_text(out / "trace.csv", runs.to_csv(index=False))
         print(f"wrote figures and tables to {out}/")
+    if trace:
+        write_trace(trace, runs, args.controller)
 
 
 def add(sub) -> None:
@@ -76,5 +82,5 @@ def add(sub) -> None:
     r.add_argument("--json", help="write the metrics as JSON Lines, one object per scenario")
     r.add_argument("--out", help="folder for figures and tables")
     controller_arguments(r)
-    r.add_argument("--trace", action="store_true", help="also write the time series (--out)")
+    trace_argument(r)
     r.set_defaults(func=cmd_run)

@@ -6,14 +6,17 @@ from __future__ import annotations
 from ..atomic import write_text
 from .common import (
     UserError,
+    check_output,
     controller_arguments,
     json_and_report,
     json_lines,
     profile_argument,
-    progress,
     seed,
     settings_argument,
+    showing_progress,
     text_table,
+    trace_argument,
+    write_trace,
 )
 
 SHOWN = ("scenario", "beyond_authority", "safety_pass", "iso_pass", "collision_s",
@@ -28,15 +31,12 @@ def cmd_suite(args) -> None:
     from ..scenario.library import resolve
 
     json_out, report = json_and_report(args)
+    trace = check_output("--trace", args.trace_out, folder=True)
     cases = resolve(args.suite, seed=seed(args.seed))  # every file is checked first
     settings = load_settings(args.settings)
-    bar, update = progress(f"suite {args.suite}")
-    try:
+    with showing_progress(f"suite {args.suite}") as update:
         runs, rows = run_suite([s for s, _ in cases], args.profile, args.controller, settings,
                                update)  # fmt: skip
-    finally:
-        if bar is not None:
-            bar.stop()
     for r in rows:
         r["controller"] = args.controller
     table = pd.DataFrame(rows)
@@ -52,9 +52,13 @@ def cmd_suite(args) -> None:
 
         heading = (f"suite {args.suite}: {len(rows)} scenarios, controller {args.controller}, "
                    f"default profile {args.profile}")  # fmt: skip
-        page = suite_report(f"fuzzyacc suite {args.suite}", heading, cases, runs, rows, settings)
+        with showing_progress("report") as update:
+            page = suite_report(f"fuzzyacc suite {args.suite}", heading, cases, runs, rows,
+                                settings, update)  # fmt: skip
         write_text(report, page)
         print(f"wrote {report}")
+    if trace:
+        write_trace(trace, runs, args.controller)
 
 
 def _controller_list(text: str | None) -> list[str]:
@@ -82,17 +86,14 @@ def cmd_compare(args) -> None:
     from ..scenario.library import resolve
 
     json_out, report = json_and_report(args)
+    trace = check_output("--trace", args.trace_out, folder=True)
     controllers = _controller_list(args.controllers)
     settings = load_settings(args.settings)
     cases = resolve(args.suite, seed=seed(args.seed))  # every file is checked first
     scenarios = [s for s, _ in cases]
-    bar, update = progress(f"compare on {args.suite}")
-    try:
+    with showing_progress(f"compare on {args.suite}") as update:
         runs, table = compare_controllers(scenarios, controllers, args.profile, settings,
                                           update)  # fmt: skip
-    finally:
-        if bar is not None:
-            bar.stop()
     summary = totals(table)
     print(f"suite {args.suite}: {len(scenarios)} scenarios, default profile {args.profile}")
     print(text_table(summary))
@@ -105,10 +106,13 @@ def cmd_compare(args) -> None:
         heading = (f"suite {args.suite}: {len(scenarios)} scenarios, controllers "
                    f"{', '.join(controllers)}, default profile {args.profile}; the same car, "
                    "lower controller and plant for all")  # fmt: skip
-        page = compare_report(f"fuzzyacc compare on {args.suite}", heading, scenarios, runs,
-                              table)  # fmt: skip
+        with showing_progress("report") as update:
+            page = compare_report(f"fuzzyacc compare on {args.suite}", heading, scenarios,
+                                  runs, table, update)  # fmt: skip
         write_text(report, page)
         print(f"wrote {report}")
+    if trace:
+        write_trace(trace, runs)
 
 
 def add(sub) -> None:
@@ -116,6 +120,7 @@ def add(sub) -> None:
     su.add_argument("suite", help="suite name (standard), group (paper) or folder of files")
     su.add_argument("--json", help="write the figures as JSON Lines, one object per scenario")
     su.add_argument("--report", help="write an HTML report (self-contained)")
+    trace_argument(su)
     controller_arguments(su)
     su.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")
     su.set_defaults(func=cmd_suite)
@@ -129,6 +134,7 @@ def add(sub) -> None:
                     "whose extra is installed; fuzzyacc list controllers)")  # fmt: skip
     cp.add_argument("--json", help="write JSON Lines, one object per scenario and controller")
     cp.add_argument("--report", help="write an HTML report (self-contained)")
+    trace_argument(cp)
     profile_argument(cp)
     settings_argument(cp)
     cp.add_argument("--seed", type=int, help="seed for the files' ranges (default: each file's)")

@@ -7,7 +7,7 @@ import logging
 from pathlib import Path
 
 from ..errors import require
-from .common import UserError, check_output, progress
+from .common import UserError, check_output, showing_progress
 
 
 def _client(args):
@@ -52,12 +52,10 @@ def cmd_sweep(args) -> None:
         raise UserError(f"--out: {worst_dir} is a symlink; the worst samples are not "
                         "written through one")  # fmt: skip
     client = _client(args)
-    bar, update = progress(f"sweep {Path(args.file).name}", unit="samples")
     try:
-        table = run_sweep(sweep, out, resume=args.resume, client=client, progress=update)
+        with showing_progress(f"sweep {Path(args.file).name}", unit="samples") as update:
+            table = run_sweep(sweep, out, resume=args.resume, client=client, progress=update)
     finally:
-        if bar is not None:
-            bar.stop()
         if client is not None:
             client.close()
     summary = failures(table)

@@ -80,11 +80,13 @@ def _key(value, better):
 
 def winners(table, metric: str) -> dict:
     """Per scenario, the controllers with the best ``metric`` (ties share it; none
-    where no controller has a value)."""
+    where no controller has a value). A run that collided wins nothing: its gap,
+    comfort or tracking are no merit."""
     better = METRICS[metric][1]
     out = {}
     for name, group in table.groupby("scenario", sort=False):
-        keys = [_key(v, better) for v in group[metric]]
+        keys = [np.inf if hit and metric != "collision" else _key(v, better)
+                for v, hit in zip(group[metric], group["collision"], strict=True)]  # fmt: skip
         best = min(keys)
         out[name] = (
             []

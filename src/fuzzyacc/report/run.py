@@ -7,15 +7,20 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..metrics.run import smoothed_acceleration
+from ..metrics.suite import collision_time
 from ..units import ms_to_kmh
 
 
-def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = False) -> Figure:
+def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = False,
+               row: dict | None = None) -> Figure:  # fmt: skip
     """Speed, acceleration and (with a lead) gap panels of one scenario's run, and with
-    ``mode_gear`` a panel of the ACC's mode and the gear.
+    ``mode_gear`` a panel of the ACC's mode and the gear. Time in following mode is
+    shaded in every panel; a collision and each takeover request are marked.
 
     ``frame``: its rows of :func:`fuzzyacc.sim.simulate`; ``profile``: the saturation
-    profile, whose limits are drawn.
+    profile, whose limits are drawn; ``row``: its figures
+    (:func:`fuzzyacc.metrics.suite.score`), for the takeover requests (without it only
+    a collision is marked, read from the gap).
     """
     t = frame["t"].to_numpy()
     has_lead = np.isfinite(frame["gap"].to_numpy()).any()
@@ -47,12 +52,21 @@ def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = Fals
     if mode_gear:
         ax = axes[-1]
         ax.step(t, frame["gear"], where="post", label="gear")
-        following = (frame["mode"] == "FC").to_numpy()
-        ax.fill_between(t, 0, 6.5, where=following, step="post", alpha=0.15, color="C2",
-                        label="following (FC)")  # fmt: skip
         ax.set(ylabel="gear", ylim=(0, 6.5))
         ax.legend(loc="best", fontsize=8)
-    axes[-1].set(xlabel="time (s)")
-    for ax in axes:
+    following = (frame["mode"] == "FC").to_numpy()
+    hit = collision_time(frame) if row is None else row.get("collision_s")
+    takeovers = [] if row is None else row.get("takeover_requests") or []
+    for k, ax in enumerate(axes):
+        ax.fill_between(t, 0, 1, where=following, step="post", alpha=0.08, color="C2",
+                        transform=ax.get_xaxis_transform(), lw=0,
+                        label="following (FC)" if k == 0 else None)  # fmt: skip
+        if hit is not None:
+            ax.axvline(hit, color="#c00000", ls="--", lw=1.2, label="collision" if k == 0 else None)
+        for n, at in enumerate(takeovers):
+            ax.axvline(at, color="#e08000", ls="--", lw=1.0,
+                       label="takeover request" if k == 0 and n == 0 else None)  # fmt: skip
         ax.grid(alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[-1].set(xlabel="time (s)")
     return fig
