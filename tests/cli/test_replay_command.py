@@ -4,6 +4,7 @@ and their one-line errors."""
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 
@@ -21,10 +22,18 @@ def test_replay_an_excerpt_writes_json_and_report(tmp_path, pair_excerpts, capsy
     assert set(METRIC_KEYS) | {"rms_accel", "rms_jerk"} <= set(row["ours"]) == set(row["recorded"])
     assert row["ours"]["collision"] is False
     text = report.read_text()
-    assert (
-        text.count("data:image/png;base64,") == 1 and "<script" not in text and "http" not in text
-    )
+    markup = re.sub(r"<script.*?</script>", "", text, flags=re.S)  # the page, scripts out
+    assert "<img" not in markup and re.search(r"<script[^>]*\bsrc=", text) is None
+    (spec,) = _specs(text)
+    names = {t["name"] for t in spec["data"]}
+    assert {"recorded leader", "ours", "recorded follower", "our safe distance"} <= names
+    assert "Least time to collision (s)" in markup  # the catalogue's names in the table
     assert "collision" in capsys.readouterr().out
+
+
+def _specs(text: str) -> list[dict]:
+    found = re.findall(r'<script type="application/json" id="spec-[^"]+">(.*?)</script>', text)
+    return [json.loads(body) for body in found]
 
 
 def test_replay_a_lead_only_csv(tmp_path):
@@ -49,7 +58,10 @@ def test_platoon_of_an_excerpt(tmp_path, pair_excerpts, raw_openacc, source):
     assert row["collision"] is False and len(row["recorded_runs"]) == 4
     text = report.read_text()
     assert "Our platoon" in text and "recorded production platoon" in text
-    assert text.count("data:image/png;base64,") == 1
+    (spec,) = _specs(text)
+    names = [t["name"] for t in spec["data"]]
+    assert [f"our car {k}" for k in range(1, 5)] == [n for n in names if n.startswith("our")]
+    assert "<img" not in re.sub(r"<script.*?</script>", "", text, flags=re.S)  # no frequency
 
 
 @pytest.mark.parametrize(

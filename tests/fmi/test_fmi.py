@@ -216,6 +216,31 @@ def test_third_party_plant_under_our_acc_reaches_the_closed_form_steady_state(la
     assert metrics["min_gap_m"] < 40  # it closed in from 40 m to its distance
 
 
+def test_a_plant_fmus_run_ends_at_contact_too(lag_fmu, tmp_path):
+    """Into a stopped car 25 m ahead from 100 km/h: the record holds from the contact on
+    (gap 0, speed and position as they were), as the compiled loop's does."""
+    import shutil
+
+    import pandas as pd
+
+    shutil.copy(lag_fmu, tmp_path / lag_fmu.name)
+    text = _scenario(tmp_path, lag_fmu).read_text()
+    text = text.replace("duration_s: 90", "duration_s: 15").replace(
+        "speed_kmh: 90", "speed_kmh: 100"
+    )
+    path = tmp_path / "lag-crash.yaml"
+    path.write_text(text.replace("{gap_m: 40, speed_kmh: 72}", "{gap_m: 25, speed_kmh: 0}"))
+    done = _cli("run", str(path), "--trace", "series", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    run = pd.read_csv(tmp_path / "series" / "runs.csv")
+    assert run.gap.min() == 0.0
+    k = int((run.gap <= 0.0).to_numpy().argmax())
+    after = run.iloc[k:]
+    assert len(after) > 100 and after.t.iloc[0] < 5.0
+    for channel in ("gap", "speed", "position", "a_des"):
+        assert after[channel].nunique() == 1, channel
+
+
 def test_a_mapping_that_does_not_fit_the_fmu_is_one_line_naming_the_field(lag_fmu, tmp_path):
     import shutil
 

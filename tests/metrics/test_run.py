@@ -60,4 +60,5 @@ def test_gap_time_gap_and_ttc_of_a_closing_pair():
     assert m["min_ttc_s"] == pytest.approx(gap[-1] / 5.0)
     assert not m["collision"]
     m = run_metrics(frame(t, v, 30.0 - 5.0 * t, lead), set_speed=20.0)
-    assert m["collision"] and m["min_gap_m"] < 0
+    assert m["collision"] and -0.1 < m["min_gap_m"] <= 0
+    assert m["final_gap_m"] == m["min_gap_m"]  # the run ends at the contact, at 6 s

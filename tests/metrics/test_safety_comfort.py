@@ -37,8 +37,10 @@ def test_behind_a_braking_vehicle_the_stopping_case():
 def test_no_vehicle_needs_nothing_and_contact_needs_everything():
     nan = np.full(T.size, np.nan)
     assert (required_deceleration(T, np.full(T.size, 20.0), nan, nan) == 0).all()
-    need = required_deceleration(T, np.full(T.size, 20.0), np.zeros(T.size), np.full(T.size, 19.0))
-    assert np.isinf(need).all()
+    gap = np.where(T < 10.0, 10.0, 0.0)  # closing at 1 m/s, then contact
+    need = required_deceleration(T, np.full(T.size, 20.0), gap, np.full(T.size, 19.0))
+    first = int(np.argmax(gap <= 0.0))
+    assert np.allclose(need[:first], 1.0 / 20.0) and np.isinf(need[first])
 
 
 def test_takeover_requests_and_short_time_gaps():

@@ -33,8 +33,10 @@ def _stopped_gaps(runs, scenarios):
     gaps = []
     for s in scenarios:
         run = runs[runs.scenario == s.name]
-        assert run.speed.iloc[-1] == 0.0 and run.lead_speed.iloc[-1] == 0.0, s.name
-        gaps.append(float(np.nanmin(run.gap)))
+        gap = float(np.nanmin(run.gap))
+        if gap > 0.0:  # else the run ended at the contact, its record held there
+            assert run.speed.iloc[-1] == 0.0 and run.lead_speed.iloc[-1] == 0.0, s.name
+        gaps.append(gap)
     return np.array(gaps)
 
 
@@ -50,4 +52,4 @@ def test_without_the_stopping_need_below_1_5_ms2_the_host_runs_into_them(scenari
     paper = load_yaml(presets()["paper"].read_text(encoding="utf-8"), "paper")
     before = settings_from_mapping(merged(paper, {"floor_lead_braking": 1.5}), "floor 1.5")
     gaps = _stopped_gaps(simulate(scenarios, profile="iso15622", settings=before), scenarios)
-    assert (gaps < 2.0).all() and (gaps < 0.0).any(), gaps
+    assert (gaps < 2.0).all() and (gaps <= 0.0).any(), gaps  # a run ends at contact: 0

@@ -183,7 +183,18 @@ def _need(t, v, a_des, gap, vl, lead_id, n, avail, C, need, late):
 
 
 @_inline
+def _until_contact(gap, n):
+    """How many of a run's ``n`` samples it has: up to and including its contact with
+    the vehicle ahead, where it ends (the simulation holds the record from then on)."""
+    for i in range(n):
+        if gap[i] <= 0.0:  # NaN (no vehicle ahead) is no contact
+            return i + 1
+    return n
+
+
+@_inline
 def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, avail, C, out, need, request):
+    n = _until_contact(gap, n)
     a = np.empty(n)
     late = np.empty(n)
     a2 = np.empty(n)

@@ -2,7 +2,8 @@
 
 The channels are arrays (B, N) sampled at ``t`` (N,) s, and ``n`` (B,) says how many
 of each row's samples belong to its run (a batch runs as long as its longest scenario;
-a row's samples past its own end are left out). One run is a batch of one:
+a row's samples past its own end are left out). A run also ends at its contact with the
+vehicle ahead: the figures are those of its samples up to that one. One run is a batch of one:
 :mod:`.run`, :mod:`.safety`, :mod:`.comfort` and :mod:`.tracking` take their figures
 from :func:`figures`, so the suite, the reports and a tuner scoring thousands of runs a
 generation get the same numbers, by the same compiled code (:mod:`._kernels`). The
@@ -107,8 +108,9 @@ def of_frame(frame, set_speed: float = np.nan, decel_limit=np.inf,
 
 def of_columns(columns: dict, size: int) -> np.ndarray:
     """A record (1, size, channels) of :data:`CHANNELS` from named columns (zeros for
-    a missing one)."""
+    a missing one; NaN for a missing gap: no vehicle ahead, not a contact)."""
     out = np.zeros((1, size, len(CHANNELS)))
+    out[0, :, CHANNELS.index("gap")] = np.nan
     for k, name in enumerate(CHANNELS):
         if name in columns:
             out[0, :, k] = np.asarray(columns[name], dtype=float)

@@ -8,8 +8,9 @@ deceleration the situation requires, and takeover requests.
   holds its speed: ``(v - v_lead)² / (2 gap)`` (the deceleration rate to avoid a crash,
   DRAC). Behind a braking vehicle (deceleration ``b`` > 0, its 0.5 s-mean): stopping
   behind where it will stop, ``v² / (2 (gap + v_lead² / (2 b)))``. Zero with no vehicle
-  in lane; at a gap of zero or less, infinite. The lead's braking is read per stretch
-  with one vehicle ahead (``lead_id``): a cut-out revealing a slower car is no braking.
+  in lane; at contact (a gap of zero), infinite, and the run ends there. The lead's
+  braking is read per stretch with one vehicle ahead (``lead_id``): a cut-out revealing
+  a slower car is no braking.
 - a **takeover request** is raised where the ACC cannot keep the car safe on its own:
   where the required deceleration, once the command has ramped to full braking, exceeds
   the deceleration it has. It has what it may command (the saturation profile's

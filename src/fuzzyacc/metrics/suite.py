@@ -2,7 +2,9 @@
 safety figures (:mod:`.safety`), the ISO 15622 checks (:mod:`.comfort`) and the RMS
 tracking errors (:mod:`.tracking`), and whether it passes.
 
-- ``collision_s``: the first time the gap reached zero (None if never).
+- ``collision_s``: the first time the gap reached zero (None if never); the run ends
+  there, its record held at the contact from then on. ``impact_speed_kmh``: the
+  closing speed then (km/h).
 - ``safety_pass``: within ACC's authority, no collision; for a scenario built beyond it
   (``beyond_authority``), a takeover request raised, and before any collision.
 - ``iso_pass``: the ISO 15622 checks against the ``iso15622`` profile's limits, whatever
@@ -19,6 +21,7 @@ import numpy as np
 from ..control.saturation import load_profiles
 from ..control.settings import DEFAULT_PROFILE
 from ..sim.closed_loop import simulate
+from ..units import ms_to_kmh
 from . import batch as B
 from .comfort import comfort_metrics
 from .run import run_metrics
@@ -29,10 +32,34 @@ BATCH = 8  # scenarios per batch at most: the progress a caller sees
 LONGER = 2.0  # a batch's longest scenario at most this many times its shortest
 
 
-def collision_time(frame) -> float | None:
+def _contact(frame) -> int | None:
+    """The record index of the contact with the vehicle ahead (None: there was none)."""
     gap = frame["gap"].to_numpy(dtype=float)
     hit = np.nonzero(np.isfinite(gap) & (gap <= 0.0))[0]
-    return float(frame["t"].to_numpy()[hit[0]]) if hit.size else None
+    return int(hit[0]) if hit.size else None
+
+
+def collision_time(frame) -> float | None:
+    """When the gap reached zero (s; None if never). A run ends there: from then on its
+    record holds the contact's values (:mod:`fuzzyacc.sim.closed_loop`)."""
+    k = _contact(frame)
+    return None if k is None else float(frame["t"].to_numpy()[k])
+
+
+def impact_speed_kmh(frame) -> float | None:
+    """The closing speed at contact (km/h; None without a collision)."""
+    k = _contact(frame)
+    if k is None:
+        return None
+    closing = frame["speed"].to_numpy(dtype=float)[k] - frame["lead_speed"].to_numpy(float)[k]
+    return float(ms_to_kmh(closing))
+
+
+def until_contact(frame):
+    """The run's rows up to its contact with the vehicle ahead (all of them without one):
+    what a figure draws."""
+    k = _contact(frame)
+    return frame if k is None else frame.iloc[: k + 1]
 
 
 def score(frame, scenario, profiles, default_profile: str, car=None) -> dict:
@@ -55,6 +82,7 @@ def score(frame, scenario, profiles, default_profile: str, car=None) -> dict:
         settle = speed_tracking(t, frame["speed"].to_numpy(dtype=float), scenario.set_speed)
     out["settling_time_s"], out["overshoot"] = settle["settling_time_s"], settle["overshoot"]
     out["collision_s"] = collision_time(frame)
+    out["impact_speed_kmh"] = impact_speed_kmh(frame)
     tor, hit = out["takeover_request_s"], out["collision_s"]
     if scenario.beyond_authority:
         out["safety_pass"] = tor is not None and (hit is None or tor < hit)

@@ -13,7 +13,8 @@ import base64
 
 import numpy as np
 
-from ..metrics.run import smoothed_acceleration
+from ..metrics.run import smoothed_acceleration, time_gap
+from ..metrics.suite import until_contact
 from ..units import ms_to_kmh
 from .decimate import keep
 
@@ -104,7 +105,9 @@ def markers(row: dict, color: str | None = None,
 
 def run_spec(frame, scenario, row: dict, profile=None) -> dict:
     """Speeds, accelerations (with the command and its limits), gap and safe distance,
-    mode and gear of one run, as a plotly.js figure ``{"data", "layout"}``."""
+    mode and gear of one run, as a plotly.js figure ``{"data", "layout"}``; the lines
+    end at a collision, where the run ended."""
+    frame = until_contact(frame)
     t = frame["t"].to_numpy(dtype=float)
     speed = frame["speed"].to_numpy(dtype=float)
     accel = smoothed_acceleration(t, speed)
@@ -151,7 +154,7 @@ def overlay_spec(runs, scenario, rows: dict) -> dict:
     data, shapes = [], []
     has_lead = bool(np.isfinite(mine["gap"].to_numpy(float)).any())
     for n, (controller, color) in enumerate(zip(rows, COLORS, strict=False)):
-        f = mine[mine["controller"] == controller]
+        f = until_contact(mine[mine["controller"] == controller])
         t = f["t"].to_numpy(dtype=float)
         columns = [
             ms_to_kmh(f["speed"].to_numpy(float)),
@@ -175,3 +178,64 @@ def overlay_spec(runs, scenario, rows: dict) -> dict:
     out = layout(scenario.name, panels)
     out["shapes"] = shapes
     return {"data": data, "layout": out}
+
+
+def replay_spec(result) -> dict:
+    """Speed, gap, time gap and acceleration of our car over the recorded follower's
+    behind a recorded leader (:class:`fuzzyacc.metrics.replay.Replay`), as a plotly.js
+    figure."""
+    tr, frame = result.trace, until_contact(result.frame)
+    t = frame["t"].to_numpy(dtype=float)
+    v, gap = frame["speed"].to_numpy(dtype=float), frame["gap"].to_numpy(dtype=float)
+    recorded = {"line": {"color": COLORS[4], "width": 1}}
+    data = [line(tr.t, ms_to_kmh(tr.speeds[0]), "recorded leader",
+                 line={"color": "grey", "width": 1}, **axes(0)),
+            line(t, ms_to_kmh(v), "ours", legendgroup="ours", line=HOST, **axes(0)),
+            line(t, gap, "ours", legendgroup="ours", showlegend=False, line=HOST, **axes(1)),
+            line(t, frame["d_safe"].to_numpy(float), "our safe distance",
+                 line={**HOST, "dash": "dash", "width": 1}, **axes(1)),
+            line(t, time_gap(v, gap), "ours", legendgroup="ours", showlegend=False, line=HOST,
+                 **axes(2)),
+            line(t, smoothed_acceleration(t, v), "ours", legendgroup="ours", showlegend=False,
+                 line=HOST, **axes(3))]  # fmt: skip
+    if tr.followers >= 1:
+        follower = tr.speeds[1]
+        data += [line(tr.t, ms_to_kmh(follower), "recorded follower", legendgroup="recorded",
+                      **recorded, **axes(0)),
+                 line(tr.t, tr.gaps[0], "recorded follower", legendgroup="recorded",
+                      showlegend=False, **recorded, **axes(1)),
+                 line(tr.t, time_gap(follower, tr.gaps[0]), "recorded follower",
+                      legendgroup="recorded", showlegend=False, **recorded, **axes(2)),
+                 line(tr.t, smoothed_acceleration(tr.t, follower), "recorded follower",
+                      legendgroup="recorded", showlegend=False, **recorded,
+                      **axes(3))]  # fmt: skip
+    out = layout(tr.name, ["speed (km/h)", "gap (m)", "time gap (s)",
+                           "accel. (m/s², 0.5 s mean)"])  # fmt: skip
+    out["yaxis3"]["range"] = [0, 5]
+    return {"data": data, "layout": out}
+
+
+def platoon_spec(result, trace) -> dict:
+    """Speeds down the platoon behind the recorded head: ours, and (where the trace has
+    them) the recorded cars, each in a panel of its own on one time axis."""
+    frame = result["frame"]
+    cars = int(frame["car"].max())
+    n_rec = trace.followers if result["recorded"] else 0
+    head = {"line": {"color": "black", "width": 1}}
+    data = [line(trace.t, ms_to_kmh(trace.speeds[0]), "head", legendgroup="head", **head,
+                 **axes(0))]  # fmt: skip
+    for k in range(1, cars + 1):
+        rows = until_contact(frame[frame["car"] == k])
+        data.append(line(rows["t"], ms_to_kmh(rows["speed"]), f"our car {k}",
+                         line={"color": COLORS[(k - 1) % len(COLORS)], "width": 1},
+                         **axes(0)))  # fmt: skip
+    panels = ["ours: speed (km/h)"]
+    if n_rec:
+        panels.append("recorded: speed (km/h)")
+        data.append(line(trace.t, ms_to_kmh(trace.speeds[0]), "head", legendgroup="head",
+                         showlegend=False, **head, **axes(1)))  # fmt: skip
+        for k in range(1, min(cars, n_rec) + 1):
+            data.append(line(trace.t, ms_to_kmh(trace.speeds[k]), trace.cars[k],
+                             line={"color": COLORS[(k - 1) % len(COLORS)], "width": 1,
+                                   "dash": "dot"}, **axes(1)))  # fmt: skip
+    return {"data": data, "layout": layout(trace.name, panels)}

@@ -1,15 +1,18 @@
 """Figures and HTML reports of recorded traffic replayed (:mod:`fuzzyacc.metrics.replay`):
-our follower over the recorded one, and platoons with their car-to-car amplification."""
+our follower over the recorded one, and platoons with their car-to-car amplification.
+The reports' time series are interactive (:mod:`.interactive`); the frequency test is
+a static figure."""
 
 from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..metrics.run import smoothed_acceleration, time_gap
+from ..metrics.catalogue import label
 from ..metrics.string import damps
 from ..units import ms_to_kmh
 from . import html
+from .interactive import platoon_spec, replay_spec
 
 METRICS_SHOWN = (
     "min_gap_m",
@@ -26,47 +29,9 @@ METRICS_SHOWN = (
 )
 
 
-def replay_figure(result, title: str) -> Figure:
-    """Speed, gap, time gap and acceleration: ours over the recorded follower."""
-    tr, frame = result.trace, result.frame
-    t = frame["t"].to_numpy()
-    v, gap = frame["speed"].to_numpy(), frame["gap"].to_numpy()
-    fig = Figure(figsize=(9, 10), layout="constrained")
-    axes = fig.subplots(4, 1, sharex=True)
-    fig.suptitle(title)
-    recorded = tr.followers >= 1
-    axes[0].plot(tr.t, ms_to_kmh(tr.speeds[0]), color="grey", lw=0.8, label="recorded leader")
-    axes[0].plot(t, ms_to_kmh(v), label="ours")
-    if recorded:
-        axes[0].plot(tr.t, ms_to_kmh(tr.speeds[1]), lw=0.9, label="recorded follower")
-        axes[1].plot(tr.t, tr.gaps[0], lw=0.9, color="C1", label="recorded follower")
-        axes[2].plot(
-            tr.t, time_gap(tr.speeds[1], tr.gaps[0]), lw=0.9, color="C1", label="recorded follower"
-        )
-        axes[3].plot(
-            tr.t,
-            smoothed_acceleration(tr.t, tr.speeds[1]),
-            lw=0.9,
-            color="C1",
-            label="recorded follower",
-        )
-    axes[1].plot(t, gap, color="C0", label="ours")
-    axes[1].plot(t, frame["d_safe"], "--", color="C0", lw=0.8, label="our safe distance")
-    axes[2].plot(t, time_gap(v, gap), color="C0", label="ours")
-    axes[3].plot(t, smoothed_acceleration(t, v), color="C0", label="ours")
-    labels = ("speed (km/h)", "gap (m)", "time gap (s)", "acceleration (m/s², 0.5 s mean)")
-    for ax, label in zip(axes, labels, strict=True):
-        ax.set(ylabel=label)
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
-    axes[2].set_ylim(0, 5)
-    axes[-1].set(xlabel="time (s)")
-    return fig
-
-
 def _side_by_side(ours: dict, recorded: dict | None) -> list[dict]:
     return [
-        {"metric": k, "ours": ours.get(k), "recorded": (recorded or {}).get(k)}
+        {"metric": label(k), "ours": ours.get(k), "recorded": (recorded or {}).get(k)}
         for k in METRICS_SHOWN
     ]
 
@@ -75,7 +40,7 @@ def replay_report(results, heading: str) -> str:
     """One HTML page: per trace the metrics of ours beside the recorded car's, and the
     overlay figure."""
     parts = [f"<p>{html.esc(heading)}</p>"]
-    for r in results:
+    for k, r in enumerate(results):
         parts.append(f"<h2>{html.esc(r.trace.name)}</h2>")
         parts.append(
             f"<p>Our car starts at the recorded follower's gap ({r.scenario.lead_gap0:.1f} m) "
@@ -83,33 +48,8 @@ def replay_report(results, heading: str) -> str:
             f"{ms_to_kmh(r.scenario.set_speed):.0f} km/h, policy {html.esc(r.scenario.policy)}.</p>"
         )
         parts.append(html.table(_side_by_side(r.ours, r.recorded)))
-        parts.append(html.figure(replay_figure(r, r.trace.name), f"{r.trace.name}: overlay"))
-    return html.page("Recorded traffic replayed", parts)
-
-
-def platoon_figure(result, trace, title: str) -> Figure:
-    """Speeds and spacing errors down the platoon: ours, and the recorded cars."""
-    frame = result["frame"]
-    cars = int(frame["car"].max())
-    n_rec = trace.followers if result["recorded"] else 0
-    fig = Figure(figsize=(9, 8 if n_rec else 4.5), layout="constrained")
-    axes = np.atleast_1d(fig.subplots(2 if n_rec else 1, 1, sharex=True))
-    fig.suptitle(title)
-    axes[0].plot(trace.t, ms_to_kmh(trace.speeds[0]), color="k", lw=0.8, label="head")
-    for k in range(1, cars + 1):
-        rows = frame[frame["car"] == k]
-        axes[0].plot(rows["t"], ms_to_kmh(rows["speed"]), lw=0.8, label=f"our car {k}")
-    axes[0].set(ylabel="ours: speed (km/h)")
-    if n_rec:
-        axes[1].plot(trace.t, ms_to_kmh(trace.speeds[0]), color="k", lw=0.8, label="head")
-        for k in range(1, min(cars, n_rec) + 1):
-            axes[1].plot(trace.t, ms_to_kmh(trace.speeds[k]), lw=0.8, label=trace.cars[k])
-        axes[1].set(ylabel="recorded: speed (km/h)")
-    for ax in axes:
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
-    axes[-1].set(xlabel="time (s)")
-    return fig
+        parts.append(html.plot(replay_spec(r), str(k)))
+    return html.page("Recorded traffic replayed", parts, interactive=True)
 
 
 def frequency_figure(response) -> Figure:
@@ -173,9 +113,9 @@ def platoon_report(result, trace, heading: str, response=None) -> str:
             parts.append(html.table(result[who]["cars"]))
     runs = [{"car": k, **r} for k, r in enumerate(result["ours_runs"], start=1)]
     parts.append("<h2>Safety and comfort of our cars</h2>")
-    parts.append(html.table(runs, ["car", *METRICS_SHOWN]))
-    parts.append(html.figure(platoon_figure(result, trace, trace.name), "platoon speeds"))
+    parts.append(html.table(runs, ["car", *METRICS_SHOWN], labels=True))
+    parts.append(html.plot(platoon_spec(result, trace), "platoon"))
     if response is not None:
         parts.append("<h2>Frequency test</h2>")
         parts.append(html.figure(frequency_figure(response), "car-to-car gain"))
-    return html.page(f"Platoon behind {trace.name}", parts)
+    return html.page(f"Platoon behind {trace.name}", parts, interactive=True)

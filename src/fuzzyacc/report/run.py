@@ -7,7 +7,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..metrics.run import smoothed_acceleration
-from ..metrics.suite import collision_time
+from ..metrics.suite import collision_time, until_contact
 from ..units import ms_to_kmh
 
 
@@ -20,8 +20,11 @@ def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = Fals
     ``frame``: its rows of :func:`fuzzyacc.sim.simulate`; ``profile``: the saturation
     profile, whose limits are drawn; ``row``: its figures
     (:func:`fuzzyacc.metrics.suite.score`), for the takeover requests (without it only
-    a collision is marked, read from the gap).
+    a collision is marked, read from the gap). The lines end at a collision, where the
+    run ended.
     """
+    hit = collision_time(frame) if row is None else row.get("collision_s")
+    frame = until_contact(frame)
     t = frame["t"].to_numpy()
     has_lead = np.isfinite(frame["gap"].to_numpy()).any()
     n = 2 + has_lead + mode_gear
@@ -55,7 +58,6 @@ def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = Fals
         ax.set(ylabel="gear", ylim=(0, 6.5))
         ax.legend(loc="best", fontsize=8)
     following = (frame["mode"] == "FC").to_numpy()
-    hit = collision_time(frame) if row is None else row.get("collision_s")
     takeovers = [] if row is None else row.get("takeover_requests") or []
     for k, ax in enumerate(axes):
         ax.fill_between(t, 0, 1, where=following, step="post", alpha=0.08, color="C2",

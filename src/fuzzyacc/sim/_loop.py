@@ -62,7 +62,12 @@ N_CH = len(CHANNELS)
 # host's own sensors, the truth for the record, the road under the car; one row per
 # quantity
 (W_RNG, W_RATE, W_V, W_A, W_GAP, W_VLEAD, W_LEAD_ID, W_ROW_OFFSET, W_ROAD_KNOT, W_GRADE,
- W_N) = range(11)  # fmt: skip
+ W_CONTACT, W_N) = range(12)  # fmt: skip
+# ``W_CONTACT``: the run ends at contact with the vehicle ahead. Sensing finds it (the gap
+# reached zero: recorded as 0, not the overlap a step's motion past it would give) and
+# holds the row's sensing from then on; the acting half records that step, then holds
+# the row's record and no longer steps its car: the pair's run is frozen at contact
+NO_CONTACT, CONTACT, FROZEN = 0.0, 1.0, 2.0
 # the upper controller's status for the record (``U``)
 U_DSAFE, U_FOLLOW, U_HOLD, U_N = range(4)
 
@@ -91,6 +96,8 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
     nbuf = buf_r.shape[1]
     for b in range(lo, hi):
         j = b - lo
+        if W[W_CONTACT, j] != NO_CONTACT:  # its run ended at contact: nothing moves
+            continue
         x = S[b, P.S_X]
         W[W_LEAD_ID, j] = -1.0
         gap = math.inf
@@ -111,12 +118,17 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
             if i == 0:
                 W[W_ROW_OFFSET, j] = x + veh_gap0[first[b]] - S[ahead[b], P.S_X]
             gap = S[ahead[b], P.S_X] + W[W_ROW_OFFSET, j] - x
-            v_lead = S[ahead[b], P.S_V]
+            # a car whose run ended at contact is a wreck standing where it was
+            wrecked = W[W_CONTACT, ahead[b] - lo] != NO_CONTACT
+            v_lead = 0.0 if wrecked else S[ahead[b], P.S_V]
             W[W_LEAD_ID, j] = 0.0
         present = gap < math.inf
         if not present:
             gap = math.nan
             v_lead = math.nan
+        elif gap <= 0.0:  # contact within the last step
+            gap = 0.0
+            W[W_CONTACT, j] = CONTACT
         v = S[b, P.S_V]
         W[W_GAP, j] = gap
         W[W_VLEAD, j] = v_lead
@@ -141,7 +153,16 @@ def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv
     record = i % every == 0
     for b in range(lo, hi):
         j = b - lo
+        if W[W_CONTACT, j] == FROZEN:
+            if record:  # held at the contact's record
+                row = rec[b, i // every]
+                held = rec[b, i // every - 1]
+                for c in range(row.shape[0]):
+                    row[c] = held[c]
+            continue
         if record:
+            if W[W_CONTACT, j] == CONTACT:  # recorded once, then held
+                W[W_CONTACT, j] = FROZEN
             row = rec[b, i // every]
             row[0] = W[W_V, j]
             row[1] = W[W_A, j]
@@ -168,6 +189,8 @@ def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv
     for _ in range(sub):
         for b in range(lo, hi):
             j = b - lo
+            if W[W_CONTACT, j] != NO_CONTACT:  # the car stays where the contact was
+                continue
             th, pc = L.lower_step(b, a_des[j], Cl, S, I, dt, lv, pv, maps, coast,
                                   W[W_GRADE, j], mu[b])  # fmt: skip
             P.plant_step(b, S, I, Q, O, th, pc, W[W_GRADE, j], mu[b], dt, pv, maps)

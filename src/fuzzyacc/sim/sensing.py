@@ -14,7 +14,9 @@ import numpy as np
 
 from ._loop import (
     CHANNELS,
+    NO_CONTACT,
     W_A,
+    W_CONTACT,
     W_GAP,
     W_LEAD_ID,
     W_RATE,
@@ -35,6 +37,7 @@ class Sensing:
         self.bt = bt
         rows = bt.rec.shape[0]
         self.W, *self._carry = sense_scratch(rows, int(bt.first[-1]), bt.nbuf)
+        self.ended = np.zeros(rows, dtype=bool)  # recorded at contact: held from then on
 
     def step(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Control step ``i``: ``(radar_range, range_rate, speed, acceleration)``, (B,)
@@ -69,9 +72,16 @@ def record_command(rec, i: int, every: int, sensing: Sensing, command: dict, pos
     """Control step ``i`` of a loop around an FMU: the sensing's channels, ``command``
     (``a_des``, ``d_safe``, ``following``, ``holding``), where the car is (m), its gear
     and ``pedals`` (``throttle``, ``brake_pressure``; NaN where the lower controller is
-    not ours)."""
+    not ours). A run ends at contact, as in the compiled loop: the contact's step is
+    recorded, and held from then on (the FMU steps on; its record does not)."""
+    if i % every:
+        return
     record(rec, i, every, sensing.truth | command | {
         "position": position, "gear": gear,
         "throttle": pedals.get("throttle", np.nan),
         "brake_pressure": pedals.get("brake_pressure", np.nan),
     })  # fmt: skip
+    k = i // every
+    if k:
+        rec[sensing.ended, k] = rec[sensing.ended, k - 1]
+    sensing.ended |= sensing.W[W_CONTACT] != NO_CONTACT
