@@ -10,6 +10,7 @@ from fuzzyacc.control.saturation import load_profiles
 from fuzzyacc.metrics.comfort import comfort_metrics
 from fuzzyacc.metrics.safety import (
     available_deceleration,
+    overlap_after,
     required_deceleration,
     safety_metrics,
     spells,
@@ -120,3 +121,17 @@ def test_rms_errors_of_following_and_cruise():
     assert m["rms_speed_error_kmh"] == pytest.approx(3.0)
     none = rms_errors(frame.assign(gap=np.nan), 25.0)
     assert none["rms_spacing_error_m"] is None
+
+
+def test_overlap_after_contact_in_closed_form():
+    # into a stopped car at 20 m/s braking at 4 m/s²: v² / 2a
+    assert overlap_after(20.0, -4.0, 0.0, 0.0) == pytest.approx(50.0)
+    # both braking, the host harder: the overlap grows until the speeds meet at t = 2 s
+    # (host 30 - 6 t, lead 20 - 1 t: 10 t - 2.5 t² at t = 2)
+    assert overlap_after(30.0, -6.0, 20.0, -1.0) == pytest.approx(10.0)
+    # the lead stops first (4 m/s² from 10 m/s: at 2.5 s, after 12.5 m), the host, at
+    # 2 m/s² from 20 m/s, stops after 100 m: it runs 87.5 m on
+    assert overlap_after(20.0, -2.0, 10.0, -4.0) == pytest.approx(87.5)
+    # a lead pulling away at 2 m/s² from 15 m/s while the host holds 20 m/s: 2.5 s, 6.25 m
+    assert overlap_after(20.0, 0.0, 15.0, 2.0) == pytest.approx(6.25)
+    assert overlap_after(20.0, 0.0, 0.0, 0.0) == np.inf  # never braking

@@ -58,6 +58,10 @@ def test_impact_speed_within_what_braking_from_first_sight_allows(beyond):
     hardest = -run.acceleration.min()
     v_impact = row["impact_speed_kmh"] / 3.6
     assert np.sqrt(v0**2 - 2 * hardest * d) <= v_impact < v0
+    # had it driven on braking as at contact, into a car at rest: v² / 2a further
+    at = run[run.gap <= 0.0].iloc[0]
+    assert row["overlap_m"] == pytest.approx(v_impact**2 / (2 * -at.acceleration))
+    assert all(0.0 < r["overlap_m"] < 100.0 for r in rows)
     assert 100.0 < d < 200.0 and 3.0 < hardest < 4.0  # the radar's range; ACC's authority
 
 

@@ -30,8 +30,31 @@ import numpy as np
 from . import batch as B
 from .batch import SHORT_TIME_GAP
 
-__all__ = ["SHORT_TIME_GAP", "available_deceleration", "deceleration_of",
+__all__ = ["SHORT_TIME_GAP", "available_deceleration", "deceleration_of", "overlap_after",
            "required_deceleration", "safety_metrics", "spells"]  # fmt: skip
+
+
+def overlap_after(v_host: float, a_host: float, v_lead: float, a_lead: float) -> float:
+    """How far (m) the host would have run into the vehicle ahead after contact had both
+    held the accelerations they had then (speeds m/s, accelerations m/s²; each comes to
+    rest and stays there): the greatest lead of the host's travel over the lead's. The
+    run itself ends at contact; this is what it would have gone on to. Infinite where
+    the host would never fall back (not braking, the lead not pulling away)."""
+    if a_host >= 0.0 and a_lead <= a_host:
+        return np.inf
+
+    def travel(v: float, a: float, t: float) -> float:
+        if a < 0.0:
+            t = min(t, v / -a)  # at rest from then on
+        return v * t + 0.5 * a * t * t
+
+    # the relative travel is piecewise quadratic: its greatest value is where a car
+    # stops or where the speeds meet
+    moments = [0.0]
+    moments += [v / -a for v, a in ((v_host, a_host), (v_lead, a_lead)) if a < 0.0]
+    if a_lead != a_host and (v_host - v_lead) / (a_lead - a_host) > 0.0:
+        moments.append((v_host - v_lead) / (a_lead - a_host))
+    return max(travel(v_host, a_host, t) - travel(v_lead, a_lead, t) for t in moments)
 
 
 def required_deceleration(t, speed, gap, lead_speed, lead_id=None) -> np.ndarray:

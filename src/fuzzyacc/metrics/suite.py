@@ -4,7 +4,8 @@ tracking errors (:mod:`.tracking`), and whether it passes.
 
 - ``collision_s``: the first time the gap reached zero (None if never); the run ends
   there, its record held at the contact from then on. ``impact_speed_kmh``: the
-  closing speed then (km/h).
+  closing speed then (km/h); ``overlap_m``: how far the host would have run on into
+  the vehicle ahead at the decelerations both had then (m).
 - ``safety_pass``: within ACC's authority, no collision; for a scenario built beyond it
   (``beyond_authority``), a takeover request raised, and before any collision.
 - ``iso_pass``: the ISO 15622 checks against the ``iso15622`` profile's limits, whatever
@@ -25,7 +26,7 @@ from ..units import ms_to_kmh
 from . import batch as B
 from .comfort import comfort_metrics
 from .run import run_metrics
-from .safety import deceleration_of, safety_metrics
+from .safety import deceleration_of, overlap_after, safety_metrics
 from .tracking import rms_errors, spacing_tracking, speed_tracking
 
 BATCH = 8  # scenarios per batch at most: the progress a caller sees
@@ -53,6 +54,21 @@ def impact_speed_kmh(frame) -> float | None:
         return None
     closing = frame["speed"].to_numpy(dtype=float)[k] - frame["lead_speed"].to_numpy(float)[k]
     return float(ms_to_kmh(closing))
+
+
+def overlap_m(frame) -> float | None:
+    """The overlap that would have followed the contact (m, :func:`.safety.overlap_after`
+    at the host's acceleration then and the lead's over the half second before; None
+    without a collision, inf where it would not have ended)."""
+    k = _contact(frame)
+    if k is None:
+        return None
+    t = frame["t"].to_numpy(dtype=float)
+    v_lead = frame["lead_speed"].to_numpy(dtype=float)
+    j = int(np.searchsorted(t, t[k] - B.LEAD_WINDOW))
+    a_lead = (v_lead[k] - v_lead[j]) / (t[k] - t[j]) if k > j else 0.0
+    host = frame.iloc[k]
+    return float(overlap_after(host["speed"], host["acceleration"], v_lead[k], a_lead))
 
 
 def until_contact(frame):
@@ -83,6 +99,7 @@ def score(frame, scenario, profiles, default_profile: str, car=None) -> dict:
     out["settling_time_s"], out["overshoot"] = settle["settling_time_s"], settle["overshoot"]
     out["collision_s"] = collision_time(frame)
     out["impact_speed_kmh"] = impact_speed_kmh(frame)
+    out["overlap_m"] = overlap_m(frame)
     tor, hit = out["takeover_request_s"], out["collision_s"]
     if scenario.beyond_authority:
         out["safety_pass"] = tor is not None and (hit is None or tor < hit)

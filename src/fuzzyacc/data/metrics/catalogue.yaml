@@ -15,6 +15,7 @@ iso_jerk_ok: {label: ISO jerk passed, unit: ""}
 collision: {label: Collision, unit: ""}
 collision_s: {label: Collision at, unit: s}
 impact_speed_kmh: {label: Closing speed at impact, unit: km/h}
+overlap_m: {label: Overlap that would have followed, unit: m}
 takeover_request_s: {label: Takeover request at, unit: s}
 takeover_requests: {label: Takeover requests, unit: ""}
 takeover_request_count: {label: Takeover requests, unit: ""}
