@@ -7,15 +7,21 @@
   best of three runs. Goal > 5*10^4 on this 2-core machine.
 - Beside them, measured in the same run: the same batch with gain tables (241 x 241,
   ``gain_table`` in the settings) instead of exact evaluation, with the fixed-gain PID
-  (no fuzzy engines), which show where the time goes; the three take turns, round by
-  round.
+  (no fuzzy engines), which show where the time goes; and the same batch on roads with
+  three lanes and bends (radii 400-1500 m) with four vehicles each, the lead and three
+  in the lanes beside, the radar seeing all four with azimuth noise and its tracker
+  choosing the target (``batch10000_lanes_vehicle_s_per_s``; ``lanes_over_straight``
+  its ratio to the straight-road figure, at least 0.75 the goal). The four take turns,
+  round by round.
 
 Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import math
 
 import numba
 import numpy as np
@@ -23,12 +29,14 @@ import numpy as np
 from _timing import timed, timed_rounds
 from fuzzyacc.control.settings import shipped_settings
 from fuzzyacc.scenario.paper import PAPER
-from fuzzyacc.scenario.scenario import Scenario
+from fuzzyacc.scenario.road import Curve, Lanes, curvature_knots
+from fuzzyacc.scenario.scenario import OtherVehicle, Radar, Scenario
 from fuzzyacc.sim.closed_loop import run_arrays, simulate
 
 DURATION = 70.0
 GOAL_SINGLE_S = 0.050
 GOAL_BATCH = 5e4
+GOAL_LANES = 0.75  # the radar and target selection cost at most a quarter
 BATCH = 10_000
 TABLE_POINTS = 241
 ROUNDS = 3  # the batches' best of three, the three variants taking turns
@@ -51,17 +59,39 @@ def random_follow(n: int, seed: int = 0) -> list[Scenario]:
     return out
 
 
+def on_lanes(scenarios, seed: int = 1) -> list[Scenario]:
+    """``scenarios`` on a road of three lanes (the host in the middle) with a bend every
+    400 m, left and right in turn, radii 400-1500 m, and three more vehicles in the
+    lanes beside at 20-120 m, holding 10-30 m/s; radar noise in range, range rate and
+    azimuth."""
+    rng = np.random.default_rng(seed)
+    radar = Radar(range_noise=0.2, rate_noise=0.1, azimuth_noise=math.radians(0.3))
+    out = []
+    for s in scenarios:
+        bends = [Curve(150.0 + 400.0 * k, 200.0, float(rng.uniform(400, 1500)), 50.0, k % 2 == 0)
+                 for k in range(8)]  # fmt: skip
+        xs, ks = curvature_knots(bends)
+        others = [OtherVehicle([0.0], [float(rng.uniform(10, 30))], float(rng.uniform(20, 120)),
+                               lateral_d=(side * 3.5,), name=f"beside-{k}")
+                  for k, side in enumerate((1.0, -1.0, 1.0))]  # fmt: skip
+        out.append(dataclasses.replace(s, lanes=Lanes(3, 3.5, 2), curvature_x=xs, curvature=ks,
+                                       others=others, radar=radar))  # fmt: skip
+    return out
+
+
 def main() -> None:
     follow = PAPER["paper-fc-follow"]
     simulate([follow])  # compile / load the kernels
     single = timed(lambda: simulate([follow]), 5)
     scenarios = random_follow(BATCH)
+    lanes = on_lanes(scenarios)
     every = 50  # one sample a second
     tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
     variants = {
         "exact": lambda n: run_arrays(scenarios[:n], every=every),
         "table": lambda n: run_arrays(scenarios[:n], every=every, settings=tables),
         "pid": lambda n: run_arrays(scenarios[:n], every=every, controller="pid"),
+        "lanes": lambda n: run_arrays(lanes[:n], every=every),
     }
     for run in variants.values():
         run(200)  # compile / load, build the tables
@@ -73,6 +103,8 @@ def main() -> None:
         "batch10000_vehicle_s_per_s": rate,
         "batch10000_gain_table_vehicle_s_per_s": BATCH * DURATION / batch_table,
         "batch10000_pid_vehicle_s_per_s": BATCH * DURATION / batch_pid,
+        "batch10000_lanes_vehicle_s_per_s": BATCH * DURATION / best["lanes"],
+        "lanes_over_straight": batch / best["lanes"],
         "threads": numba.get_num_threads(),
     }
     print(f"{numba.get_num_threads()} threads; control 50 Hz, plant 250 Hz, exact centroids")
@@ -89,6 +121,12 @@ def main() -> None:
         f"{result['batch10000_gain_table_vehicle_s_per_s']:10.4g} vehicle-s/s"
     )
     print(f"same batch, fixed PID:    {result['batch10000_pid_vehicle_s_per_s']:10.4g} vehicle-s/s")
+    ratio = result["lanes_over_straight"]
+    print(
+        f"lanes and bends, 4 vehicles: {result['batch10000_lanes_vehicle_s_per_s']:10.4g} "
+        f"vehicle-s/s  ({ratio:.2f} of the straight road's; goal >= {GOAL_LANES}: "
+        f"{'met' if ratio >= GOAL_LANES else 'missed'})"
+    )
     print(json.dumps(result))
 
 

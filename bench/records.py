@@ -15,7 +15,8 @@ channel byte for byte:
 
 Run as ``.venv/bin/python bench/records.py --save DIR`` (or ``--check DIR``); the last
 line is one JSON object: ``identical`` (bool), ``runs``, ``channels`` and, on a check,
-``differing`` (the run/channel pairs that differ).
+``differing`` (the saved run/channel pairs that differ or are gone) and ``added``
+(channels the saved records do not hold: new ones, not compared).
 """
 
 from __future__ import annotations
@@ -81,15 +82,18 @@ def main() -> None:
         print(json.dumps({"identical": True, "runs": n_runs, "channels": len(records)}))
         return
     saved = np.load(args.check / "records.npz")
+    # a channel the saved records lack is new (reported, not a difference); one they
+    # hold that the runs lack is lost (a difference)
+    added = sorted(set(records) - set(saved.files))
     differing = sorted(
-        k for k in set(saved.files) | set(records)
-        if k not in saved.files or k not in records
+        k for k in saved.files
+        if k not in records
         or saved[k].shape != records[k].shape or saved[k].tobytes() != records[k].tobytes()
     )  # fmt: skip
     for k in differing[:20]:
         print("differs:", k, file=sys.stderr)
-    print(json.dumps({"identical": not differing, "runs": n_runs, "channels": len(records),
-                      "differing": differing}))  # fmt: skip
+    print(json.dumps({"identical": not differing, "runs": n_runs, "channels": len(saved.files),
+                      "differing": differing, "added": added}))  # fmt: skip
     sys.exit(1 if differing else 0)
 
 

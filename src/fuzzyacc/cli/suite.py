@@ -117,7 +117,8 @@ def cmd_compare(args) -> None:
 
 def add(sub) -> None:
     su = sub.add_parser("suite", help="run a suite of scenarios; safety and ISO checks, report")
-    su.add_argument("suite", help="suite name (standard), group (paper) or folder of files")
+    su.add_argument("suite", help="suite name (standard, targets, ncap-ccr), group (paper) "
+                    "or folder of files")  # fmt: skip
     su.add_argument("--json", help="write the figures as JSON Lines, one object per scenario")
     su.add_argument("--report", help="write an HTML report (self-contained)")
     trace_argument(su)
@@ -128,7 +129,7 @@ def add(sub) -> None:
     cp.add_argument(
         "--suite",
         default="standard",
-        help="suite name (default: standard), group (paper) or folder of files",
+        help="suite name (default: standard; targets, ncap-ccr), group (paper) or folder of files",
     )
     cp.add_argument("--controllers", help="comma-separated (default: every registered one "
                     "whose extra is installed; fuzzyacc list controllers)")  # fmt: skip

@@ -5,8 +5,9 @@ what the radar and the car's own sensors report and returns the desired accelera
 after it, ``d_safe``, ``following`` and ``holding`` say what it aimed at, for the
 record. A controller may name more per-step figures of its own in ``channels`` (its
 attributes of those names, (B,) each, are recorded too: the MPC's slack and solver
-failures). :class:`Context` is everything a controller is built from
-(:mod:`.registry`).
+failures). One with a ``set_speed`` array ((B,) m/s, the speed it cruises at) has it
+lowered by the loop ahead of and in bends; the built-in ones all have it.
+:class:`Context` is everything a controller is built from (:mod:`.registry`).
 """
 
 from __future__ import annotations

@@ -125,6 +125,11 @@ class Clipped:
     def holding(self) -> np.ndarray:
         return self.law.holding
 
+    @property
+    def set_speed(self) -> np.ndarray:
+        """The law's set speeds (B,) m/s, which the loop lowers for bends."""
+        return self.law.set_speed
+
 
 def _acc(scheduled: bool) -> Callable[[Context], ACC]:
     def build(c: Context) -> ACC:

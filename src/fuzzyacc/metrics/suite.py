@@ -92,10 +92,11 @@ def score(frame, scenario, profiles, default_profile: str, car=None) -> dict:
     out.update(comfort_metrics(frame, profiles["iso15622"], figures))
     out.update(rms_errors(frame, scenario.set_speed, figures))
     t = frame["t"].to_numpy(dtype=float)
-    if scenario.has_lead:  # after a cut-in or from the start: the gap to the safe distance
-        settle = spacing_tracking(t, frame["gap"], frame["d_safe"])
-    else:  # a set-speed change
-        settle = speed_tracking(t, frame["speed"].to_numpy(dtype=float), scenario.set_speed)
+    if frame["gap"].notna().any():  # after a cut-in or from the start: the gap to the
+        settle = spacing_tracking(t, frame["gap"], frame["d_safe"])  # safe distance
+    else:  # a set-speed change: to the set speed the controller had (lowered for bends)
+        target = frame["set_speed"].to_numpy(float) if "set_speed" in frame else scenario.set_speed
+        settle = speed_tracking(t, frame["speed"].to_numpy(dtype=float), target)
     out["settling_time_s"], out["overshoot"] = settle["settling_time_s"], settle["overshoot"]
     out["collision_s"] = collision_time(frame)
     out["impact_speed_kmh"] = impact_speed_kmh(frame)

@@ -54,9 +54,11 @@ def speed_tracking(t, speed, set_speed) -> dict:
 
 def spacing_tracking(t, gap, d_safe) -> dict:
     """Settling time (s) and overshoot (m) of the gap to the safe distance, over the
-    time a vehicle is in lane."""
+    time a vehicle is in lane (None for both if there is no such time)."""
     gap, d_safe, t = (np.asarray(x, dtype=float) for x in (gap, d_safe, t))
     seen = np.isfinite(gap)
+    if not seen.any():  # no vehicle ever in lane (one beside the host all along)
+        return {"settling_time_s": None, "overshoot": None}
     err = (gap - d_safe)[seen]
     band = np.maximum(SPACING_BAND_M, SPACING_BAND_FRACTION * d_safe[seen])
     return {"settling_time_s": settling_time(t[seen], err, band), "overshoot": overshoot(err, band)}

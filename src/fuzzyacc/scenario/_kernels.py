@@ -63,8 +63,32 @@ def radar_batch(gap, relative_speed, present, max_range, rng, rate):
         rng[b], rate[b] = radar_row(gap[b], relative_speed[b], present[b], max_range)
 
 
-# radar model parameters, per row
-RD_RANGE, RD_RANGE_NOISE, RD_RATE_NOISE, RD_DROPOUT, RD_LATENCY, RD_SEED, RD_N = range(7)
+# radar model parameters, per row: its range (m), noise (m, m/s), dropout
+# probability, latency (control steps), the seed of its noise; its field of view (the
+# tangent of its half angle), that of its near-range beam and how far that reaches (m),
+# its azimuth noise (rad) and mounting (m ahead of and left of the front bumper's
+# centre); its tracker's in-path half width (m), the margin a held target keeps beyond
+# it (m), the weight of a new lateral report in the track's filter, and its predicted
+# path (PATH_LANE: the host's lane, as a map or a lane camera gives it; PATH_YAW_RATE:
+# the circle of the host's yaw rate over its speed)
+(RD_RANGE, RD_RANGE_NOISE, RD_RATE_NOISE, RD_DROPOUT, RD_LATENCY, RD_SEED, RD_FOV,
+ RD_NEAR_FOV, RD_NEAR_RANGE, RD_AZIMUTH_NOISE, RD_MOUNT_X, RD_MOUNT_Y, RD_HALF_WIDTH,
+ RD_KEEP, RD_FILTER, RD_PATH, RD_N) = range(17)  # fmt: skip
+PATH_LANE, PATH_YAW_RATE = 0.0, 1.0
+
+
+@_inline
+def in_view(rng, dx, dy, Rd, b):
+    """Whether row ``b``'s radar sees a point at range ``rng`` (m), ``dx`` ahead and
+    ``dy`` left of it (m): within its range and its beam, or within its near-range
+    beam's reach and width (a point touching it always)."""
+    if rng > Rd[b, RD_RANGE]:
+        return False
+    if rng == 0.0:
+        return True
+    wide = Rd[b, RD_NEAR_FOV] if rng <= Rd[b, RD_NEAR_RANGE] else 0.0
+    return dx > 0.0 and abs(dy) <= dx * max(Rd[b, RD_FOV], wide)
+
 
 _U53 = 1.0 / 9007199254740992.0  # 2**-53
 
@@ -113,9 +137,10 @@ def sensed(rng, rate, Rd, b, step):
 
 
 @_inline
-def grade_at(xs, gs, b, x, k):
-    """Grade (rise over run) of row ``b``'s road at distance ``x`` (m), piecewise linear
-    between knots ``xs`` (held beyond them), and the knot index to start from next."""
+def linear_at(xs, gs, b, x, k):
+    """Row ``b``'s piecewise-linear function (knots ``xs``, values ``gs``, held beyond
+    them) at ``x``, and the knot index to start from next: the road's grade (rise over
+    run) or curvature (1/m) at a station (m)."""
     k = knot_at(xs, b, x, k)
     last = xs.shape[1] - 1
     if x <= xs[b, 0]:
@@ -125,3 +150,6 @@ def grade_at(xs, gs, b, x, k):
     span = xs[b, k + 1] - xs[b, k]
     w = (x - xs[b, k]) / span if span > 0.0 else 1.0
     return gs[b, k] + w * (gs[b, k + 1] - gs[b, k]), k
+
+
+grade_at = linear_at

@@ -46,7 +46,8 @@ from ..validate import FROZEN, NonNegative, Positive, Real, load_yaml, validate
 from ..vehicle.fmu import FmuPlantSpec
 from .behaviour import accelerations, ramps
 from .cycles import CYCLES, drive_cycle
-from .scenario import OtherVehicle, Radar, Scenario
+from .road import Curve, Lanes, curvature_knots
+from .scenario import CurveSpeed, OtherVehicle, Radar, Scenario
 
 SAFE_DISTANCE_POLICIES = POLICIES
 PLANT_STEP_S = 0.004  # control periods must be whole multiples of the plant's step
@@ -80,6 +81,20 @@ class PlantFmu(_Strict):
     start_speed: str | None = None  # its parameter that takes the host's start speed
 
 
+class CurveSpeedSpec(_Strict):
+    """How the host's ACC slows for bends: the lateral acceleration a bend may cost, the
+    deceleration planned before it (within what cruise control commands: ours stops at
+    0.85 m/s², ``cruise.command_limits``), and how early it aims to be at the bend's
+    speed (the cruise controller's lag behind a falling set speed)."""
+
+    lateral_accel_ms2: Annotated[Real, Field(gt=0, le=10)] = 2.0
+    decel_ms2: Annotated[Real, Field(gt=0, le=5)] = 0.7
+    lead_s: Annotated[Real, Field(ge=0, le=10)] = 2.0
+
+
+Lane = Annotated[int, Field(ge=1, le=8)]
+
+
 class Host(_Strict):
     speed_kmh: Speed
     set_speed_kmh: Annotated[Speed, Field(gt=0)]
@@ -88,6 +103,9 @@ class Host(_Strict):
     profile: Literal[PROFILES] | None = None  # saturation; the run's otherwise
     # a vehicle file (relative to this file), a built-in name, or a plant FMU
     vehicle: str | PlantFmu | None = None
+    lane: Lane = 1  # on a road with lanes; 1 the rightmost
+    width_m: Annotated[Real, Field(ge=1, le=3)] = 1.8
+    curve_speed: CurveSpeedSpec = CurveSpeedSpec()
 
 
 class Run(_Strict):
@@ -123,15 +141,47 @@ class Grade(_Knots):
     pct: list[Annotated[Real, Field(ge=-30, le=30)]] = Field(min_length=1)
 
 
+#: how far along the road bends may reach (m): the centreline is sampled every 2 m up
+#: to the last bend's end
+MAX_BENDS_M = 100_000.0
+
+
+class CurveSpec(_Strict):
+    """A bend: an arc of ``radius_m`` over ``length_m``, entered and left over clothoid
+    transitions of ``transition_m``, the entry's starting at ``start_m`` (m driven)."""
+
+    start_m: NonNegative
+    radius_m: Annotated[Real, Field(ge=10, le=1e5)]
+    length_m: Annotated[Real, Field(ge=0, le=1e5)]
+    transition_m: Annotated[Real, Field(ge=0, le=1e4)] = 0.0
+    turn: Literal["left", "right"] = "left"
+
+    def curve(self) -> Curve:
+        return Curve(self.start_m, self.length_m, self.radius_m, self.transition_m,
+                     self.turn == "left")  # fmt: skip
+
+
 class Road(_Strict):
     grade_pct: Annotated[Real, Field(ge=-30, le=30)] | None = None
     grade: Grade | None = None
     adhesion: Annotated[Real, Field(gt=0, le=1.5)] = 1.0  # factor on the dry-road friction
+    lanes: Lane | None = None  # None: one line, vehicles in the host's lane or not
+    lane_width_m: Annotated[Real, Field(ge=2, le=6)] = 3.5
+    curves: list[CurveSpec] = Field(default=[], max_length=100)
 
     @model_validator(mode="after")
     def _one_grade(self):
         if self.grade_pct is not None and self.grade is not None:
             raise ValueError("give grade_pct or grade, not both")
+        ends = [(c.start_m, c.start_m + 2 * c.transition_m + c.length_m) for c in self.curves]
+        for (_, end), (start, _) in itertools.pairwise(sorted(ends)):
+            if start < end:
+                raise ValueError(f"curves: a bend starts at {start:g} m, inside the one "
+                                 f"before (to {end:g} m)")  # fmt: skip
+        last = max((e for _, e in ends), default=0.0)
+        if last > MAX_BENDS_M:
+            raise ValueError(f"curves: the bends end at {last:g} m, beyond {MAX_BENDS_M:g} m "
+                             "(the road's plan view is sampled up to there)")  # fmt: skip
         return self
 
 
@@ -141,6 +191,16 @@ class RadarSpec(_Strict):
     rate_noise_ms: NonNegative = 0.0
     dropout: Annotated[Real, Field(ge=0, lt=1)] = 0.0
     latency_s: Annotated[Real, Field(ge=0, le=2)] = 0.0
+    field_of_view_deg: Annotated[Real, Field(gt=0, le=180)] = 20.0  # full angle
+    near_field_of_view_deg: Annotated[Real, Field(ge=0, le=180)] = 90.0  # near range's
+    near_range_m: Annotated[Real, Field(ge=0, le=500)] = 60.0
+    azimuth_noise_deg: Annotated[Real, Field(ge=0, le=10)] = 0.0
+    mount_x_m: Annotated[Real, Field(ge=-5, le=1)] = 0.0  # ahead of the front bumper
+    mount_y_m: Annotated[Real, Field(ge=-2, le=2)] = 0.0  # left of the car's centre
+    in_path_half_width_m: Annotated[Real, Field(gt=0, le=10)] | None = None  # lane's half
+    keep_margin_m: Annotated[Real, Field(ge=0, le=5)] = 0.5
+    lateral_filter_s: Annotated[Real, Field(ge=0, le=5)] = 0.2
+    path: Literal["lane", "yaw-rate"] = "lane"  # the host's predicted path
 
 
 def _knots_check(t, v, tn, vn):
@@ -182,7 +242,18 @@ class SpeedChange(_Strict):
 
 
 class CutIn(_Strict):
-    gap_m: Positive | None = None  # the vehicle's gap_m otherwise
+    gap_m: Positive | None = None  # the vehicle's gap_m otherwise (not with road lanes)
+    duration_s: Annotated[Real, Field(gt=0, le=20)] = 3.0  # of the lane change (lanes)
+
+
+class CutOut(_Strict):
+    to_lane: Lane | None = None  # the lane beside the host's otherwise
+    duration_s: Annotated[Real, Field(gt=0, le=20)] = 3.0
+
+
+class LaneChange(_Strict):
+    to_lane: Lane
+    duration_s: Annotated[Real, Field(gt=0, le=20)] = 3.0
 
 
 class Event(_Strict):
@@ -190,13 +261,15 @@ class Event(_Strict):
     brake: SpeedChange | None = None
     accelerate: SpeedChange | None = None
     cut_in: CutIn | Literal[True] | None = None
-    cut_out: Literal[True] | None = None
+    cut_out: CutOut | Literal[True] | None = None
+    lane_change: LaneChange | None = None
 
     @model_validator(mode="after")
     def _one(self):
-        given = [k for k in ("brake", "accelerate", "cut_in", "cut_out") if getattr(self, k)]
-        if len(given) != 1:
-            raise ValueError("an event is one of brake, accelerate, cut_in, cut_out")
+        kinds = ("brake", "accelerate", "cut_in", "cut_out", "lane_change")
+        if len([k for k in kinds if getattr(self, k)]) != 1:
+            raise ValueError("an event is one of brake, accelerate, cut_in, cut_out, "
+                             "lane_change")  # fmt: skip
         return self
 
 
@@ -210,6 +283,10 @@ class VehicleSpec(_Strict):
     cycle: Literal[CYCLES] | Cycle | None = None
     trace: TraceSpec | str | None = None
     events: list[Event] = []
+    lane: Lane | None = None  # on a road with lanes: the host's otherwise
+    offset_m: Annotated[Real, Field(ge=-3, le=3)] = 0.0  # left of its lane's centre
+    width_m: Annotated[Real, Field(ge=0.5, le=3)] = 1.8
+    length_m: Annotated[Real, Field(ge=1, le=30)] = 4.5
 
     @model_validator(mode="after")
     def _consistent(self):
@@ -256,7 +333,47 @@ class ScenarioFile(_Strict):
     def _lead_or_vehicles(self):
         if self.lead is not None and self.vehicles:
             raise ValueError("give lead (one vehicle) or vehicles (a list), not both")
+        lanes = self.road.lanes
+        if self.host.lane > (lanes or 1):
+            raise ValueError(f"host.lane: {self.host.lane}, the road has {lanes or 1} lane(s)"
+                             + ("" if lanes else " (give road.lanes)"))  # fmt: skip
+        for at, v in self.named_vehicles():
+            _lanes_check(v, at, lanes, self.host.lane)
         return self
+
+    def named_vehicles(self) -> list[tuple[str, VehicleSpec]]:
+        """The vehicles with the path a message names them by."""
+        if self.lead is not None:
+            return [("lead", self.lead)]
+        return [(f"vehicles[{i}]", v) for i, v in enumerate(self.vehicles)]
+
+
+def _lanes_check(v: VehicleSpec, at: str, lanes: int | None, host: int) -> None:
+    """A vehicle's lanes and lane changes against the road's ``lanes``."""
+    changes = [(k, e) for k, e in enumerate(v.events) if e.lane_change]
+    if lanes is None:
+        if v.lane is not None or changes:
+            field = "lane" if v.lane is not None else f"events[{changes[0][0]}].lane_change"
+            raise ValueError(f"{at}.{field}: needs a road with lanes (road.lanes)")
+        return
+    if v.in_lane_s is not None:
+        raise ValueError(f"{at}.in_lane_s: on a road with lanes a vehicle changes lanes "
+                         "(cut_in, cut_out, lane_change events)")  # fmt: skip
+    if (v.lane or host) > lanes:
+        raise ValueError(f"{at}.lane: {v.lane}, the road has {lanes} lane(s)")
+    for k, e in enumerate(v.events):
+        if isinstance(e.cut_in, CutIn) and e.cut_in.gap_m is not None:
+            raise ValueError(f"{at}.events[{k}].cut_in.gap_m: on a road with lanes the "
+                             "vehicle's gap_m is its gap at the start")  # fmt: skip
+        to = e.lane_change.to_lane if e.lane_change else (
+            e.cut_out.to_lane if isinstance(e.cut_out, CutOut) else None)  # fmt: skip
+        if to is not None and to > lanes:
+            raise ValueError(f"{at}.events[{k}]: to_lane {to}, the road has {lanes} lane(s)")
+        if e.cut_out and lanes == 1:
+            raise ValueError(f"{at}.events[{k}].cut_out: a road of one lane has none to go to")
+    if any(e.cut_in for e in v.events) and (v.lane or host) == host:
+        raise ValueError(f"{at}.lane: a vehicle that cuts in starts in another lane than "
+                         f"the host's ({host})")  # fmt: skip
 
 
 # -- random ranges -----------------------------------------------------------------------
@@ -359,6 +476,11 @@ def _trace_knots(spec, base, where, field: str):
     return [float(x) for x in trace.t], [float(x) for x in trace.speeds[0]]
 
 
+def _start_gap(v: VehicleSpec) -> float:
+    """The gap (m) of a vehicle on a road with lanes at the start (< 0: the safe one)."""
+    return -1.0 if v.gap_m == "safe" else float(v.gap_m)
+
+
 def _lane(v: VehicleSpec):
     """(t_in, t_out, gap0) of a vehicle's time in the host's lane."""
     t_in, t_out, gap = 0.0, math.inf, v.gap_m
@@ -373,6 +495,31 @@ def _lane(v: VehicleSpec):
         if e.cut_out:
             t_out = e.at_s
     return t_in, t_out, -1.0 if gap == "safe" else float(gap)
+
+
+def _lateral(v: VehicleSpec, lanes: Lanes, where, at: str):
+    """Lateral knots (s, m from the host's lane centre) of a vehicle on a road with
+    lanes: its lane and offset, and a lane change for each cut_in, cut_out and
+    lane_change event (quintic between the knots)."""
+    lane = v.lane or lanes.host
+    times, offsets = [0.0], [lanes.offset(lane) + v.offset_m]
+    beside = lanes.host + 1 if lanes.host < lanes.count else lanes.host - 1
+    for k, e in sorted(enumerate(v.events), key=lambda ke: ke[1].at_s):
+        if e.cut_in:
+            to, spec = lanes.host, e.cut_in if isinstance(e.cut_in, CutIn) else CutIn()
+        elif e.cut_out:
+            spec = e.cut_out if isinstance(e.cut_out, CutOut) else CutOut()
+            to = spec.to_lane or beside
+        elif e.lane_change:
+            to, spec = e.lane_change.to_lane, e.lane_change
+        else:
+            continue
+        if e.at_s < times[-1]:
+            raise FormatError(where, None, f"{at}.events[{k}]: starts at {e.at_s:g} s, before "
+                              f"the lane change before it ends ({times[-1]:g} s)")  # fmt: skip
+        times += [e.at_s, e.at_s + spec.duration_s]
+        offsets += [offsets[-1], lanes.offset(to) + v.offset_m]
+    return tuple(times), tuple(offsets)
 
 
 def _grade(road: Road):
@@ -412,14 +559,16 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
     spec = validate(ScenarioFile, data, where, "scenario fields")
     v0, v_set = (float(x) for x in kmh_to_ms([spec.host.speed_kmh, spec.host.set_speed_kmh]))
     others = []
-    specs = [spec.lead] if spec.lead is not None else list(spec.vehicles)
-    for i, v in enumerate(specs):
-        at = "lead" if spec.lead is not None else f"vehicles[{i}]"
-        t_in, t_out, gap0 = _lane(v)
+    road = spec.road
+    lanes = None if road.lanes is None else Lanes(road.lanes, road.lane_width_m, spec.host.lane)
+    for at, v in spec.named_vehicles():
+        t_in, t_out, gap0 = _lane(v) if lanes is None else (0.0, math.inf, _start_gap(v))
         if t_out <= t_in:
             raise FormatError(where, None, f"{at}: leaves the lane before it enters it")
         times, speeds = _behaviour(v, spec.duration_s, base, where, at)
-        others.append(OtherVehicle(times, speeds, gap0, t_in, t_out, v.name or at))
+        lateral = ((0.0,), (0.0,)) if lanes is None else _lateral(v, lanes, where, at)
+        others.append(OtherVehicle(times, speeds, gap0, t_in, t_out, v.name or at, *lateral,
+                                   v.width_m, v.length_m))  # fmt: skip
     vehicle = spec.host.vehicle
     plant_fmu = None
     if isinstance(vehicle, PlantFmu):
@@ -432,7 +581,17 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
         except FormatError as err:
             raise FormatError(where, None, f"host.vehicle: {err}") from None
     grade_x, grade = _grade(spec.road)
+    curvature_x, curvature = curvature_knots([c.curve() for c in road.curves])
     r = spec.radar
+    half = r.in_path_half_width_m
+    if half is None:
+        half = 0.5 * road.lane_width_m
+    radar = Radar(r.range_m, r.range_noise_m, r.rate_noise_ms, r.dropout, r.latency_s,
+                  math.radians(r.field_of_view_deg), math.radians(r.near_field_of_view_deg),
+                  r.near_range_m, math.radians(r.azimuth_noise_deg),
+                  r.mount_x_m, r.mount_y_m, half, r.keep_margin_m, r.lateral_filter_s,
+                  r.path)  # fmt: skip
+    bend = spec.host.curve_speed
     scenario = Scenario(
         spec.name or default_name,
         spec.duration_s,
@@ -443,7 +602,7 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
         road_x=grade_x,
         road_grade=grade,
         adhesion=spec.road.adhesion,
-        radar=Radar(r.range_m, r.range_noise_m, r.rate_noise_ms, r.dropout, r.latency_s),
+        radar=radar,
         seed=spec.run.seed if seed is None else seed,
         beyond_authority=spec.beyond_authority,
         vehicle=vehicle,
@@ -451,11 +610,18 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
         control_dt=1.0 / spec.run.control_rate_hz,
         time_gap=spec.host.time_gap_s,
         plant_fmu=plant_fmu,
+        curvature_x=curvature_x,
+        curvature=curvature,
+        lanes=lanes,
+        host_width=spec.host.width_m,
+        curve_speed=CurveSpeed(bend.lateral_accel_ms2, bend.decel_ms2, bend.lead_s),
     )
     if others:
         lead = others[0]
         scenario.lead_times, scenario.lead_speeds = lead.times, lead.speeds
         scenario.lead_gap0, scenario.lead_in, scenario.lead_out = lead.gap0, lead.t_in, lead.t_out
+        scenario.lead_lateral_t, scenario.lead_lateral_d = lead.lateral_t, lead.lateral_d
+        scenario.lead_size, scenario.lead_name = (lead.width, lead.length), lead.name
         scenario.others = others[1:]
     return scenario, spec.reference
 

@@ -8,7 +8,7 @@ from ..errors import FormatError, did_you_mean
 from .files import builtin_files, load_builtin, load_scenario_file, suite_names
 from .paper import PAPER_NAMES
 
-SUITES = ("standard",)  # sub-folders of the scenario library
+SUITES = ("standard", "targets", "ncap-ccr")  # sub-folders of the scenario library
 GROUPS = {"paper": PAPER_NAMES, **{name: suite_names(name) for name in SUITES}}
 
 

@@ -18,12 +18,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..vehicle.fmu import FmuPlantSpec
+from .road import Lanes
 
 
 @dataclass(frozen=True)
 class OtherVehicle:
     """A vehicle besides the lead: speed profile knots (s, m/s), gap when it enters the
-    host's lane (m; < 0: the safe distance), and the lane window (s)."""
+    host's lane (m; < 0: the safe distance), and the lane window (s). On a road with
+    lanes it is there from the start (window ``[0, inf)``, ``gap0`` its start gap, which
+    may be negative: alongside or behind) and its lateral offset from the host's lane
+    centre (m, left positive) moves through the knots ``lateral_t`` (s),
+    ``lateral_d`` (m) along minimum-jerk lane changes; ``width`` and ``length`` (m)."""
 
     times: list[float]
     speeds: list[float]
@@ -31,18 +36,50 @@ class OtherVehicle:
     t_in: float = 0.0
     t_out: float = np.inf
     name: str = ""
+    lateral_t: tuple[float, ...] = (0.0,)
+    lateral_d: tuple[float, ...] = (0.0,)
+    width: float = 1.8
+    length: float = 4.5
 
 
 @dataclass(frozen=True)
 class Radar:
     """The radar: range (m), noise standard deviations of range (m) and range rate
-    (m/s), the probability that a control step's report is lost, and the latency (s)."""
+    (m/s), the probability that a control step's report is lost, and the latency (s);
+    its field of view (full angle, rad), that of its near-range beam (rad) and how far
+    it reaches (m), its azimuth noise (standard deviation, rad) and mounting (m ahead of
+    and left of the front bumper's centre); its tracker's in-path
+    half width (m; None: half the lane width), the margin a held target keeps beyond it
+    (m), the time constant of its lateral filter (s), and the path it predicts for the
+    host: its lane (``lane``: the road's geometry, as a map or a lane camera gives it)
+    or the circle of its yaw rate over its speed (``yaw-rate``)."""
 
     max_range: float = 150.0
     range_noise: float = 0.0
     rate_noise: float = 0.0
     dropout: float = 0.0
     latency: float = 0.0
+    field_of_view: float = np.radians(20.0)
+    near_field_of_view: float = np.radians(90.0)
+    near_range: float = 60.0
+    azimuth_noise: float = 0.0
+    mount_x: float = 0.0
+    mount_y: float = 0.0
+    half_width: float | None = None
+    keep_margin: float = 0.5
+    filter_time: float = 0.2
+    path: str = "lane"  # the predicted path: the host's lane, or "yaw-rate"'s circle
+
+
+@dataclass(frozen=True)
+class CurveSpeed:
+    """How the host's ACC slows for bends: the lateral acceleration it allows (m/s²),
+    the deceleration it plans before a bend (m/s²) and how long before the bend it aims
+    to be at the bend's speed (s)."""
+
+    lateral_accel: float = 2.0
+    decel: float = 0.7
+    lead_time: float = 2.0
 
 
 @dataclass
@@ -70,6 +107,17 @@ class Scenario:
     control_dt: float | None = None  # s; the run's if None
     time_gap: float | None = None  # s: overrides the policy's time gap
     plant_fmu: FmuPlantSpec | None = None  # the host is this plant FMU, not our car
+    # the road's plan view: curvature knots (m, 1/m; piecewise linear, straight beyond)
+    curvature_x: list[float] = field(default_factory=lambda: [0.0])
+    curvature: list[float] = field(default_factory=lambda: [0.0])
+    lanes: Lanes | None = None  # None: a road of one line, vehicles in lane or not
+    host_width: float = 1.8  # m
+    curve_speed: CurveSpeed = field(default_factory=CurveSpeed)
+    # the lead across the road (as :class:`OtherVehicle`'s) and its width and length (m)
+    lead_lateral_t: tuple[float, ...] = (0.0,)
+    lead_lateral_d: tuple[float, ...] = (0.0,)
+    lead_size: tuple[float, float] = (1.8, 4.5)
+    lead_name: str = "lead"
 
     @classmethod
     def from_dict(cls, data: dict, name: str = "scenario", base=None, seed: int | None = None):
@@ -112,7 +160,8 @@ class Scenario:
     def vehicles(self) -> list[OtherVehicle]:
         """The lead (never in lane where there is none) and the others."""
         lead = OtherVehicle(list(self.lead_times), list(self.lead_speeds), self.lead_gap0,
-                            self.lead_in, self.lead_out, "lead")  # fmt: skip
+                            self.lead_in, self.lead_out, self.lead_name, self.lead_lateral_t,
+                            self.lead_lateral_d, *self.lead_size)  # fmt: skip
         return [lead, *self.others]
 
     @property

@@ -19,21 +19,34 @@ which the processor overlaps). The controller and plant code is that of
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numba as nb
 import numpy as np
 
 from .._numeric import NoAlias, prange_only
 from ..control import _kernels as C
+from ..control import _target as T
 from ..scenario._kernels import (
     NO_TARGET,
+    PATH_LANE,
+    RD_AZIMUTH_NOISE,
+    RD_FILTER,
+    RD_HALF_WIDTH,
+    RD_KEEP,
     RD_LATENCY,
+    RD_MOUNT_X,
+    RD_MOUNT_Y,
+    RD_PATH,
     RD_RANGE,
-    grade_at,
+    RD_SEED,
+    in_view,
     lead_state,
-    radar_row,
+    linear_at,
+    normal,
     sensed,
 )
+from ..scenario._road import lane_offset, lateral_at, path_offset, radar_frame, seen_from
 from ..vehicle import _lower as L
 from ..vehicle import _plant as P
 
@@ -56,42 +69,62 @@ CHANNELS = (
     "holding",
     "position",
     "lead_id",
+    "target_id",
+    "set_speed",
 )
 N_CH = len(CHANNELS)
 # what the sensing half leaves per row of a chunk (``W``): the radar's report, the
 # host's own sensors, the truth for the record, the road under the car; one row per
 # quantity
 (W_RNG, W_RATE, W_V, W_A, W_GAP, W_VLEAD, W_LEAD_ID, W_ROW_OFFSET, W_ROAD_KNOT, W_GRADE,
- W_CONTACT, W_N) = range(12)  # fmt: skip
+ W_CONTACT, W_TARGET, W_SET_SPEED, W_CURVE_KNOT, W_N) = range(15)  # fmt: skip
+# ``W_TARGET``: which of the scenario's vehicles the radar's tracker follows (-1 none);
+# ``W_SET_SPEED``: the set speed the road's bends allow (the driver's on a straight)
 # ``W_CONTACT``: the run ends at contact with the vehicle ahead. Sensing finds it (the gap
 # reached zero: recorded as 0, not the overlap a step's motion past it would give) and
 # holds the row's sensing from then on; the acting half records that step, then holds
 # the row's record and no longer steps its car: the pair's run is frozen at contact
 NO_CONTACT, CONTACT, FROZEN = 0.0, 1.0, 2.0
+#: the road's plan view and the vehicles across it, per row or vehicle
+#: (:func:`.closed_loop.geometry_of` builds it): lateral knots of each vehicle
+#: (``lat_t`` s, ``lat_d`` m, quintic between), its width and length (``size``, m);
+#: the road's curvature knots (``curv_s`` m, ``curv_k`` 1/m); its centreline samples
+#: (``cl``, rows ``cl_first[b]:cl_first[b + 1]`` from station ``cl_s0[b]``); the curve
+#: speed parameters (``cv``, :data:`..control._target.CV_N` columns)
+Geometry = namedtuple("Geometry", "lat_t lat_d size curv_s curv_k cl cl_first cl_s0 cv")
 # the upper controller's status for the record (``U``)
 U_DSAFE, U_FOLLOW, U_HOLD, U_N = range(4)
 
 
 def sense_scratch(rows: int, vehicles: int, nbuf: int):
     """State the sensing half carries from step to step, for ``rows`` rows and their
-    ``vehicles``: ``W`` (W_N, rows), vehicle knots, offsets and entry flags, and the
-    radar's latency buffers."""
+    ``vehicles``: ``W`` (W_N, rows), vehicle knots, offsets and entry flags, the
+    radar's latency buffers and its tracks (filtered lateral offset, whether seen at
+    the step before; (2, vehicles))."""
     return (
-        np.zeros((W_N, rows)),
+        sense_rows(rows),
         np.zeros(vehicles, dtype=np.int64),
         np.zeros(vehicles),
         np.zeros(vehicles, dtype=np.bool_),
         np.full((rows, nbuf), NO_TARGET),
         np.zeros((rows, nbuf)),
+        np.zeros((2, vehicles)),
     )
+
+
+def sense_rows(rows: int) -> np.ndarray:
+    """A fresh ``W`` for ``rows`` rows: no target held yet."""
+    W = np.zeros((W_N, rows))
+    W[W_TARGET] = -1.0
+    return W
 
 
 @_inline
 def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd,
-           W, knot, offset, appeared, buf_r, buf_v):  # fmt: skip
+           geo, W, knot, offset, appeared, buf_r, buf_v, track):  # fmt: skip
     """Step ``i`` at time ``t``: the vehicle ahead of rows ``lo:hi`` and what their
-    radars report of it (columns of ``W`` from 0, vehicles of ``knot``.. from
-    ``first[lo]``), read from the state at the start of the step."""
+    radars report of the target they select (columns of ``W`` from 0, vehicles of
+    ``knot``.. from ``first[lo]``), read from the state at the start of the step."""
     vlo = first[lo]
     nbuf = buf_r.shape[1]
     for b in range(lo, hi):
@@ -99,21 +132,71 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
         if W[W_CONTACT, j] != NO_CONTACT:  # its run ended at contact: nothing moves
             continue
         x = S[b, P.S_X]
+        v = S[b, P.S_V]
+        curved = geo.cv[b, T.CV_CURVED] > 0.0
+        kappa = 0.0
+        if curved:
+            kappa, ck = linear_at(geo.curv_s, geo.curv_k, b, x, int(W[W_CURVE_KNOT, j]))
+            W[W_CURVE_KNOT, j] = ck
         W[W_LEAD_ID, j] = -1.0
         gap = math.inf
         v_lead = math.nan
-        if ahead[b] < 0:  # the nearest vehicle in lane
+        held = int(W[W_TARGET, j])
+        target = -1
+        rng = math.inf
+        rate = 0.0
+        if ahead[b] < 0:  # the scenario's vehicles: the truth, and the radar's target
+            clo, chi, s0 = geo.cl_first[b], geo.cl_first[b + 1], geo.cl_s0[b]
+            mx, my = Rd[b, RD_MOUNT_X], Rd[b, RD_MOUNT_Y]
+            rx, ry, tx, ty = x, my, 1.0, 0.0
+            if chi > clo:  # a curved road: where the radar is, once for all vehicles
+                rx, ry, tx, ty = radar_frame(geo.cl, clo, chi, s0, x, mx, my)
             for q in range(first[b], first[b + 1]):
                 k = q - vlo
                 dist, vl, knot[k] = lead_state(veh_t, veh_v, veh_d, q, t, knot[k])
-                if veh_in[q] <= t < veh_out[q]:
-                    if not appeared[k]:  # placed gap0 ahead as it enters the lane
-                        offset[k] = x + veh_gap0[q] - dist
-                        appeared[k] = True
-                    if dist + offset[k] - x < gap:
-                        gap = dist + offset[k] - x
-                        v_lead = vl
-                        W[W_LEAD_ID, j] = q - first[b]
+                if not veh_in[q] <= t < veh_out[q]:
+                    track[1, k] = 0.0
+                    continue
+                if not appeared[k]:  # placed gap0 ahead as it enters the lane
+                    offset[k] = x + veh_gap0[q] - dist
+                    appeared[k] = True
+                station = dist + offset[k]
+                d_q, dd_q = lateral_at(geo.lat_t, geo.lat_d, q, t)
+                g = station - x
+                # in the host's lane ahead: overlapping it across the road, its front
+                # ahead of the host's
+                overlaps = abs(d_q) < 0.5 * (geo.cv[b, T.CV_WIDTH] + geo.size[q, 0])
+                if overlaps and g > -geo.size[q, 1] and g < gap:
+                    gap = g
+                    v_lead = vl
+                    W[W_LEAD_ID, j] = q - first[b]
+                if overlaps and g <= 0.0:  # touching the bumper
+                    r, rr, dx, dy = 0.0, vl - v, 0.0, 0.0
+                else:
+                    r, rr, dx, dy = seen_from(geo.cl, clo, chi, s0, x, v, mx, my, rx, ry, tx, ty,
+                                              station, d_q, vl, dd_q)  # fmt: skip
+                if not in_view(r, dx, dy, Rd, b):
+                    track[1, k] = 0.0
+                    continue
+                if Rd[b, RD_AZIMUTH_NOISE] > 0.0:  # the report's bearing is off by a turn
+                    seed = int(Rd[b, RD_SEED])
+                    turn = Rd[b, RD_AZIMUTH_NOISE] * normal(seed, i, 4 + q - first[b])
+                    c, s = math.cos(turn), math.sin(turn)
+                    dx, dy = c * dx - s * dy, s * dx + c * dy
+                if chi == clo:  # straight: the path is the lane ahead
+                    lateral = dy + my
+                elif Rd[b, RD_PATH] == PATH_LANE:
+                    lateral = lane_offset(geo.cl, clo, chi, s0, rx, ry, tx, ty, dx, dy, station)
+                else:
+                    lateral = path_offset(dx + mx, dy + my, kappa)
+                track[0, k] = T.tracked(track[0, k], lateral, Rd[b, RD_FILTER], track[1, k] > 0.0)
+                track[1, k] = 1.0
+                mine = q - first[b]
+                if T.in_path(track[0, k], mine == held, Rd[b, RD_HALF_WIDTH], Rd[b, RD_KEEP]):
+                    if r < rng:
+                        rng = r
+                        rate = rr
+                        target = mine
         else:  # a platoon: the car ahead is row ahead[b], as it was at step start
             if i == 0:
                 W[W_ROW_OFFSET, j] = x + veh_gap0[first[b]] - S[ahead[b], P.S_X]
@@ -122,20 +205,28 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
             wrecked = W[W_CONTACT, ahead[b] - lo] != NO_CONTACT
             v_lead = 0.0 if wrecked else S[ahead[b], P.S_V]
             W[W_LEAD_ID, j] = 0.0
-        present = gap < math.inf
-        if not present:
+            if gap <= Rd[b, RD_RANGE]:
+                rng = max(gap, 0.0)
+                rate = v_lead - v
+                target = 0
+        if gap == math.inf:
             gap = math.nan
             v_lead = math.nan
         elif gap <= 0.0:  # contact within the last step
             gap = 0.0
             W[W_CONTACT, j] = CONTACT
-        v = S[b, P.S_V]
         W[W_GAP, j] = gap
         W[W_VLEAD, j] = v_lead
         W[W_V, j] = v
         W[W_A, j] = S[b, P.S_A]
-        r, rr = radar_row(gap, v_lead - v, present, Rd[b, RD_RANGE])
-        r, rr = sensed(r, rr, Rd, b, i)
+        W[W_TARGET, j] = target
+        if curved:
+            W[W_SET_SPEED, j] = T.curve_speed(geo.cv, b, geo.curv_s, geo.curv_k, x, v, kappa)
+        else:
+            W[W_SET_SPEED, j] = geo.cv[b, T.CV_SET_SPEED]
+        if target < 0:
+            rng = NO_TARGET
+        r, rr = sensed(rng, rate, Rd, b, i)
         slot = i % nbuf
         buf_r[j, slot] = r
         buf_v[j, slot] = rr
@@ -178,10 +269,12 @@ def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv
             row[11] = U[U_HOLD, j]
             row[12] = S[b, P.S_X]
             row[13] = W[W_LEAD_ID, j]
+            row[14] = W[W_TARGET, j]
+            row[15] = W[W_SET_SPEED, j]
         # the grade where the car is, held over the control step (it moves at most a
         # metre; grades change over tens of metres)
         knot = int(W[W_ROAD_KNOT, j])
-        W[W_GRADE, j], knot = grade_at(road_x, road_g, b, S[b, P.S_X], knot)
+        W[W_GRADE, j], knot = linear_at(road_x, road_g, b, S[b, P.S_X], knot)
         W[W_ROAD_KNOT, j] = knot
     # substeps outside, cars inside: consecutive steps are then of different cars, free
     # of each other, which the processor overlaps (a car's own steps form one chain of
@@ -204,16 +297,17 @@ def loop_scratch(bounds, first, nbuf):
     rows = int(bounds[-1])
     chunks = bounds.size - 1
     widest = int(np.diff(bounds).max())
-    _, knot, offset, appeared, buf_r, buf_v = sense_scratch(rows, int(first[rows]), nbuf)
-    per_chunk = (np.zeros((chunks, W_N, widest)), np.zeros((chunks, U_N, widest)))
-    # xcc, xfc, dkcc, dkfc (those of step_rows), a_des, W, U, then the sensing half's
-    return (*C.scratch(rows), np.zeros(rows), *per_chunk, knot, offset, appeared, buf_r, buf_v)
+    _, *carry = sense_scratch(rows, int(first[rows]), nbuf)
+    per_chunk = (np.stack([sense_rows(widest)] * chunks), np.zeros((chunks, U_N, widest)))
+    # xcc, xfc, dkcc, dkfc (those of step_rows), a_des, W, U, then the sensing half's:
+    # knot, offset, appeared, buf_r, buf_v, track
+    return (*C.scratch(rows), np.zeros(rows), *per_chunk, *carry)
 
 
 def _chunk(ch, S, I, Q, O, Cl, A, R, Gs, Kcs, fbs, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
            cc_tables, fc_tables, group, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
-           ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast, every,
-           bounds, work, rec):  # fmt: skip
+           ahead, Rd, geo, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast,
+           every, bounds, work, rec):  # fmt: skip
     """The whole run of chunk ``ch``: rows ``bounds[ch]:bounds[ch + 1]``, all of one
     controller group: ``group`` tells per row which controller's settings, gains, plan
     values and gain tables it runs (the first axis of ``Gs, Kcs, fbs`` and the tables;
@@ -240,9 +334,13 @@ def _chunk(ch, S, I, Q, O, Cl, A, R, Gs, Kcs, fbs, ib, bb, cc_meta, cc_cmax, fc_
     appeared = work[9][vlo:vhi]
     buf_r = work[10][lo:hi]
     buf_v = work[11][lo:hi]
+    track = work[12][:, vlo:vhi]
     for i in range(n_steps):
         _sense(i, i * control_dt, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out,
-               first, ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
+               first, ahead, Rd, geo, W, knot, offset, appeared, buf_r, buf_v, track)  # fmt: skip
+        for b in range(lo, hi):  # the bends' speed limit, as the driver's set speed would
+            if geo.cv[b, T.CV_CURVED] > 0.0:
+                R[b, C.R_VSET] = W[W_SET_SPEED, b - lo]
         C.step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table,
                     fc_table, lo, hi, W[W_RNG], W[W_RATE], W[W_V], W[W_A], xcc, xfc, dkcc, dkfc,
                     a_des)  # fmt: skip
@@ -273,15 +371,15 @@ chunk = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False,
 
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
                  cc_table, fc_table, group, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
-                 ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps, coast,
-                 every, bounds, work, rec):  # fmt: skip
+                 ahead, Rd, geo, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps,
+                 coast, every, bounds, work, rec):  # fmt: skip
     for ch in nb.prange(bounds.shape[0] - 1):
         # the index as the caller's type: numba makes a prange's index unsigned in the
         # threads' kernel, and a second type would compile the chunk twice
         chunk(np.int64(ch), S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta,
               fc_cmax, cc_table, fc_table, group, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out,
-              first, ahead, Rd, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv, maps,
-              coast, every, bounds, work, rec)  # fmt: skip
+              first, ahead, Rd, geo, road_x, road_g, mu, n_steps, control_dt, sub, dt, pv, lv,
+              maps, coast, every, bounds, work, rec)  # fmt: skip
 
 
 # the chunks on the threads (one fork for the whole run, not one per step)
@@ -290,12 +388,12 @@ closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=pran
 
 
 @_fn
-def sense_step(i, t, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd, W,
-               knot, offset, appeared, buf_r, buf_v):  # fmt: skip
+def sense_step(i, t, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd, geo,
+               W, knot, offset, appeared, buf_r, buf_v, track):  # fmt: skip
     """One control step's sensing for the whole batch (:func:`_sense`), for a loop
     stepped from Python around any controller."""
     _sense(i, t, 0, S.shape[0], S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first,
-           ahead, Rd, W, knot, offset, appeared, buf_r, buf_v)  # fmt: skip
+           ahead, Rd, geo, W, knot, offset, appeared, buf_r, buf_v, track)  # fmt: skip
 
 
 @_fn

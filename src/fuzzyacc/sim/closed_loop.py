@@ -11,7 +11,10 @@ without a vehicle in lane), ``d_safe`` (m), ``lead_speed`` (m/s, NaN without one
 ``radar_range`` (m, -1 for none), ``mode`` (``CC``/``FC``), ``holding`` (standstill
 hold), ``gear``, ``throttle`` (0..1), ``brake_pressure`` (MPa), ``position`` (m),
 ``lead_id`` (which of the scenario's vehicles is the one in lane ahead: 0 the lead, 1..
-its others in order; -1 none).
+its others in order; -1 none), ``target_id`` (which of them the radar's tracker gave
+the controller as its target, the same numbering: on a road with lanes it may differ
+from ``lead_id``), ``set_speed`` (m/s, the set speed the controller was given: the
+driver's, lowered for bends).
 """
 
 from __future__ import annotations
@@ -21,23 +24,17 @@ from functools import cache
 import numba
 import numpy as np
 
+from ..control import _target as T
 from ..control.acc import loop_arrays
 from ..control.registry import controller_spec, make_controller
 from ..control.safe_distance import SafeDistance
 from ..control.settings import DEFAULT_PROFILE
 from ..errors import FuzzyaccError, SimulationError
-from ..scenario._kernels import (
-    RD_DROPOUT,
-    RD_LATENCY,
-    RD_N,
-    RD_RANGE,
-    RD_RANGE_NOISE,
-    RD_RATE_NOISE,
-    RD_SEED,
-)
+from ..scenario import _kernels as K
 from ..scenario.lead import Lead
+from ..scenario.road import Lanes, centreline
 from ..vehicle import DEFAULT_DT, Vehicle
-from ._loop import CHANNELS, N_CH, closed_loop, loop_scratch
+from ._loop import CHANNELS, N_CH, Geometry, closed_loop, loop_scratch
 
 PARALLEL_FROM = 64  # scenarios from which running on several threads pays
 
@@ -83,17 +80,49 @@ def _road(scenarios):
 
 def _radar(scenarios, control_dt: float):
     """Per-row radar parameters (``RD_*`` columns) and the history it needs (steps)."""
-    rd = np.zeros((len(scenarios), RD_N))
+    rd = np.zeros((len(scenarios), K.RD_N))
     for b, s in enumerate(scenarios):
         r = s.radar
-        rd[b, RD_RANGE], rd[b, RD_RANGE_NOISE], rd[b, RD_RATE_NOISE] = (
-            r.max_range,
-            r.range_noise,
-            r.rate_noise,
-        )
-        rd[b, RD_DROPOUT], rd[b, RD_SEED] = r.dropout, s.seed
-        rd[b, RD_LATENCY] = round(r.latency / control_dt)
-    return rd, int(rd[:, RD_LATENCY].max()) + 1
+        rd[b, K.RD_RANGE], rd[b, K.RD_RANGE_NOISE] = r.max_range, r.range_noise
+        rd[b, K.RD_RATE_NOISE], rd[b, K.RD_DROPOUT] = r.rate_noise, r.dropout
+        rd[b, K.RD_SEED] = s.seed
+        rd[b, K.RD_LATENCY] = round(r.latency / control_dt)
+        # the beams as the tangents of their half angles (at most a quarter turn)
+        beams = np.tan(0.5 * np.array([r.field_of_view, r.near_field_of_view]))
+        rd[b, K.RD_FOV], rd[b, K.RD_NEAR_FOV] = beams
+        rd[b, K.RD_NEAR_RANGE], rd[b, K.RD_AZIMUTH_NOISE] = r.near_range, r.azimuth_noise
+        rd[b, K.RD_PATH] = K.PATH_YAW_RATE if r.path == "yaw-rate" else K.PATH_LANE
+        rd[b, K.RD_MOUNT_X], rd[b, K.RD_MOUNT_Y] = r.mount_x, r.mount_y
+        half = r.half_width if r.half_width is not None else 0.5 * (s.lanes or Lanes()).width
+        rd[b, K.RD_HALF_WIDTH], rd[b, K.RD_KEEP] = half, r.keep_margin
+        rd[b, K.RD_FILTER] = control_dt / (r.filter_time + control_dt)
+    return rd, int(rd[:, K.RD_LATENCY].max()) + 1
+
+
+def geometry_of(scenarios, set_speed) -> Geometry:
+    """The batch's plan view (:class:`._loop.Geometry`): its vehicles' lateral knots and
+    sizes (in :func:`lead_of`'s order), its roads' curvature and centrelines, and the
+    curve speed parameters under the drivers' ``set_speed`` (m/s)."""
+    cars = [o for s in scenarios for o in s.vehicles()]
+    lines = [centreline(s.curvature_x, s.curvature) for s in scenarios]
+    cv = np.zeros((len(scenarios), T.CV_N))
+    for b, s in enumerate(scenarios):
+        c = s.curve_speed
+        cv[b, T.CV_SET_SPEED], cv[b, T.CV_LATERAL], cv[b, T.CV_DECEL] = (
+            set_speed[b], c.lateral_accel, c.decel)  # fmt: skip
+        cv[b, T.CV_LEAD], cv[b, T.CV_WIDTH] = c.lead_time, s.host_width
+        cv[b, T.CV_CURVED] = float(any(k != 0.0 for k in s.curvature))
+    return Geometry(
+        _held([o.lateral_t for o in cars]),
+        _held([o.lateral_d for o in cars]),
+        np.array([(o.width, o.length) for o in cars], dtype=float).reshape(-1, 2),
+        _held([s.curvature_x for s in scenarios]),
+        _held([s.curvature for s in scenarios]),
+        np.concatenate([line for _, line in lines]) if lines else np.zeros((0, 5)),
+        np.cumsum([0] + [line.shape[0] for _, line in lines]).astype(np.int64),
+        np.array([s0 for s0, _ in lines], dtype=float),
+        cv,
+    )
 
 
 def _ahead(b: int, ahead) -> np.ndarray:
@@ -167,6 +196,7 @@ class Batch:
         self.rd, self.nbuf = _radar(scenarios, control_dt)
         self.first = _first(scenarios)
         self.road = _road(scenarios)
+        self.geometry = geometry_of(scenarios, self.set_speeds)
         self.control(controller, profile, settings)
 
     def control(self, controller, profile, settings) -> None:
@@ -253,8 +283,8 @@ def run_compiled(bt: Batch):
     with numba.parallel_chunksize(1):
         closed_loop(s.S, s.I, s.Q, s.O, s.C, *loop_arrays(bt.controllers),
                     lead.times, lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out,
-                    bt.first, bt.ahead, bt.rd, *bt.road, bt.n, bt.control_dt, bt.sub, bt.dt,
-                    car._pv(bt.dt), car.lv, car.maps, car.coast, bt.every, bounds,
+                    bt.first, bt.ahead, bt.rd, bt.geometry, *bt.road, bt.n, bt.control_dt,
+                    bt.sub, bt.dt, car._pv(bt.dt), car.lv, car.maps, car.coast, bt.every, bounds,
                     loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
     return bt.t(), bt.rec
 
@@ -367,6 +397,7 @@ def run_frame(s, t, rec, extra=None):
     frame["holding"] = frame["holding"] > 0.5
     frame["gear"] = frame["gear"].astype(int)
     frame["lead_id"] = frame["lead_id"].astype(int)
+    frame["target_id"] = frame["target_id"].astype(int)
     return frame
 
 

@@ -37,6 +37,7 @@ def run_fmu_plant(scenario, controller: str = "fuzzy-pid", control_dt: float = 0
         for i in range(bt.n):
             _observe(bt.state, out, x, a)
             sensed = sensing.step(i)
+            sensing.limit_speed(ctrl)
             a_des = np.asarray(ctrl.step(*sensed), dtype=float)
             pedals = {}
             if spec.needs_lower:

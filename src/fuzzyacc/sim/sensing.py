@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..control._target import CV_CURVED
 from ._loop import (
     CHANNELS,
     NO_CONTACT,
@@ -21,6 +22,8 @@ from ._loop import (
     W_LEAD_ID,
     W_RATE,
     W_RNG,
+    W_SET_SPEED,
+    W_TARGET,
     W_V,
     W_VLEAD,
     sense_scratch,
@@ -44,9 +47,17 @@ class Sensing:
         each (m, m/s, m/s, m/s²; range -1 where the radar sees nothing)."""
         bt, lead, W = self.bt, self.bt.lead, self.W
         sense_step(i, i * bt.control_dt, bt.state.S, lead.times, lead.speeds, lead._travelled,
-                   lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead, bt.rd, W,
+                   lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead, bt.rd, bt.geometry, W,
                    *self._carry)  # fmt: skip
         return W[W_RNG], W[W_RATE], W[W_V], W[W_A]
+
+    def limit_speed(self, controller) -> None:
+        """Lower ``controller``'s set speed (its ``set_speed``, (B,) m/s) to what the
+        road's bends allow, on the rows whose road has them, as the compiled loop does
+        (a controller without one cruises at its own)."""
+        curved = self.bt.geometry.cv[:, CV_CURVED] > 0.0
+        if curved.any() and hasattr(controller, "set_speed"):
+            controller.set_speed[curved] = self.W[W_SET_SPEED][curved]
 
     @property
     def truth(self) -> dict[str, np.ndarray]:
@@ -54,7 +65,8 @@ class Sensing:
         vehicle is ahead, the host's speed and acceleration."""
         W = self.W
         return {"gap": W[W_GAP], "lead_speed": W[W_VLEAD], "radar_range": W[W_RNG],
-                "lead_id": W[W_LEAD_ID], "speed": W[W_V], "acceleration": W[W_A]}  # fmt: skip
+                "lead_id": W[W_LEAD_ID], "speed": W[W_V], "acceleration": W[W_A],
+                "target_id": W[W_TARGET], "set_speed": W[W_SET_SPEED]}  # fmt: skip
 
 
 def record(rec: np.ndarray, i: int, every: int, channels: dict) -> None:

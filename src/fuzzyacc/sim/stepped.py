@@ -56,6 +56,7 @@ def run_stepped(
     warm = copy.deepcopy(controller)  # compiled on first use: a copy takes that step
     for i in range(bt.n):
         sensed = sensing.step(i)
+        sensing.limit_speed(controller)
         if warm is not None:
             warm.step(*sensed)
             warm = None

@@ -1,0 +1,121 @@
+"""The road's plan view: lanes and a curvature profile, and the centreline the radar's
+geometry is computed on.
+
+Distances along the road (stations, m) are measured along the centre of the host's
+lane, which is the reference line: the host's position is its station, a vehicle's
+station is where its rear is. Lateral offsets (m) are from that line, positive to the
+left. Curvature (1/m, positive turning left) is piecewise linear in the station: a
+straight is zero, an arc is constant, a clothoid (the transition between them) is a
+linear ramp. The road is straight before its first knot and after its last.
+
+The radar needs world positions of points on the road within its range: they come from
+:func:`centreline`, the reference line's position and heading sampled every
+:data:`SAMPLE_M` over the curved stretch (the kernels interpolate between samples,
+:func:`.._kernels.centre_at`); a straight road has no samples at all.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: the spacing of the centreline samples (m): the cubic interpolation between them is
+#: exact to about ``SAMPLE_M**4 * kappa**3 / 384`` (1e-7 m at 125 m radius)
+SAMPLE_M = 2.0
+#: substeps per sample when integrating the heading (Simpson's rule)
+_SUB = 8
+
+
+@dataclass(frozen=True)
+class Curve:
+    """A bend: an arc of ``radius`` (m, > 0) turning ``left`` or right, reached over
+    the clothoid ``transition`` (m) that starts at ``start`` (m, station) and left over
+    another; ``length`` (m) is that of the arc at full curvature."""
+
+    start: float
+    length: float
+    radius: float
+    transition: float = 0.0
+    left: bool = True
+
+    def knots(self) -> list[tuple[float, float]]:
+        """(station, curvature) knots of the bend."""
+        k = (1.0 if self.left else -1.0) / self.radius
+        a = self.start
+        b = a + self.transition
+        c = b + self.length
+        d = c + self.transition
+        return [(a, 0.0), (b, k), (c, k), (d, 0.0)]
+
+
+def curvature_knots(curves) -> tuple[list[float], list[float]]:
+    """Stations and curvatures of a road of ``curves`` (in order, not overlapping): a
+    single zero knot for a straight road. A bend without transitions steps its
+    curvature: two knots at one station."""
+    xs, ks = [0.0], [0.0]
+    for curve in sorted(curves, key=lambda c: c.start):
+        for x, k in curve.knots():
+            if x < xs[-1]:
+                raise ValueError(f"curves overlap at {x:g} m")
+            if (x, k) != (xs[-1], ks[-1]):
+                xs.append(float(x))
+                ks.append(float(k))
+    return xs, ks
+
+
+def heading(xs, ks, s) -> np.ndarray:
+    """Heading (rad) of the reference line at stations ``s``: the integral of the
+    piecewise-linear curvature, exact (0 at the first knot)."""
+    xs, ks, s = (np.asarray(a, float) for a in (xs, ks, s))
+    seg = np.diff(xs)
+    theta = np.concatenate([[0.0], np.cumsum(0.5 * (ks[1:] + ks[:-1]) * seg)])
+    k = np.clip(np.searchsorted(xs, s, side="right") - 1, 0, xs.size - 1)
+    ds = s - xs[k]
+    nxt = np.minimum(k + 1, xs.size - 1)
+    span = xs[nxt] - xs[k]
+    slope = np.where(span > 0, (ks[nxt] - ks[k]) / np.where(span > 0, span, 1.0), 0.0)
+    slope = np.where(k == xs.size - 1, 0.0, slope)
+    curv = np.where(k == xs.size - 1, 0.0, ks[k])  # straight after the last knot
+    before = s < xs[0]
+    return np.where(before, 0.0, theta[k] + curv * ds + 0.5 * slope * ds * ds)
+
+
+def centreline(xs, ks) -> tuple[float, np.ndarray]:
+    """The reference line over the curved stretch: its first station and samples
+    (n, 5) of x, y (m), heading (rad) and the heading's cosine and sine every
+    :data:`SAMPLE_M`; none for a straight road. The line starts at (station, 0) heading
+    along x."""
+    xs, ks = np.asarray(xs, float), np.asarray(ks, float)
+    curved = np.nonzero(ks != 0.0)[0]
+    if curved.size == 0:
+        return 0.0, np.zeros((0, 5))
+    s0 = xs[max(curved[0] - 1, 0)]
+    s1 = xs[min(curved[-1] + 1, xs.size - 1)]
+    n = int(np.ceil((s1 - s0) / SAMPLE_M)) + 1
+    fine = s0 + np.arange((n - 1) * _SUB + 1) * (SAMPLE_M / _SUB)
+    th = heading(xs, ks, fine)
+    simpson = np.ones(_SUB + 1)  # 1 4 2 4 ... 4 1, times h / 3
+    simpson[1:-1] = np.where(np.arange(1, _SUB) % 2 == 1, 4.0, 2.0)
+    simpson *= SAMPLE_M / _SUB / 3.0
+    out = np.empty((n, 5))
+    out[:, 2] = th[::_SUB]
+    out[:, 3], out[:, 4] = np.cos(out[:, 2]), np.sin(out[:, 2])
+    for axis, f, start in ((0, np.cos(th), s0), (1, np.sin(th), 0.0)):
+        spans = np.lib.stride_tricks.sliding_window_view(f, _SUB + 1)[::_SUB] @ simpson
+        out[0, axis] = start
+        out[1:, axis] = start + np.cumsum(spans)
+    return float(s0), out
+
+
+@dataclass(frozen=True)
+class Lanes:
+    """The road's lanes: how many, how wide (m), and the host's (1 the rightmost)."""
+
+    count: int = 1
+    width: float = 3.5
+    host: int = 1
+
+    def offset(self, lane: int) -> float:
+        """Lateral offset (m, left positive) of ``lane``'s centre from the host's."""
+        return (lane - self.host) * self.width

@@ -1,0 +1,221 @@
+"""The road's plan view against closed forms: arcs, clothoids, lane changes, what a radar
+on a bend sees, and the errors of road and lane fields."""
+
+import math
+
+import numba as nb
+import numpy as np
+import pytest
+
+from fuzzyacc.errors import FormatError
+from fuzzyacc.scenario import _road as K
+from fuzzyacc.scenario.files import load_scenario_file
+from fuzzyacc.scenario.road import SAMPLE_M, Curve, centreline, curvature_knots, heading
+
+
+@nb.njit
+def _centre(cl, s0, s):
+    """Position, heading and curvature."""
+    x, y, tx, ty, kappa = K.centre_at(cl, 0, cl.shape[0], s0, s)
+    return x, y, math.atan2(ty, tx), kappa
+
+
+@nb.njit
+def _seen(cl, s0, x, v, s_q, d_q, v_q, dd_q, mount_x=0.0, mount_y=0.0):
+    """Range, range rate and azimuth."""
+    n = cl.shape[0]
+    rx, ry, tx, ty = x, mount_y, 1.0, 0.0
+    if n:
+        rx, ry, tx, ty = K.radar_frame(cl, 0, n, s0, x, mount_x, mount_y)
+    r, rate, dx, dy = K.seen_from(cl, 0, n, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q,
+                                  v_q, dd_q)  # fmt: skip
+    return r, rate, math.atan2(dy, dx)
+
+
+@nb.njit
+def _lane_offset(cl, s0, x, s_q, d_q):
+    """The offset from the host's lane of what the radar sees of a point."""
+    n = cl.shape[0]
+    rx, ry, tx, ty = K.radar_frame(cl, 0, n, s0, x, 0.0, 0.0)
+    _, _, dx, dy = K.seen_from(cl, 0, n, s0, x, 0.0, 0.0, 0.0, rx, ry, tx, ty, s_q, d_q, 0.0, 0.0)
+    return K.lane_offset(cl, 0, n, s0, rx, ry, tx, ty, dx, dy, s_q - 5.0)
+
+
+@nb.njit
+def _offset(x, y, kappa):
+    return K.path_offset(x, y, kappa)
+
+
+@nb.njit
+def _lateral(lat_t, lat_d, t):
+    return K.lateral_at(lat_t, lat_d, 0, t)
+
+
+def _arc(radius=250.0, start=100.0, length=600.0, transition=0.0, left=True):
+    xs, ks = curvature_knots([Curve(start, length, radius, transition, left)])
+    return centreline(xs, ks)
+
+
+@pytest.mark.parametrize("left", [True, False])
+def test_an_arc_ends_where_the_circle_does(left):
+    s0, cl = _arc(radius=250.0, length=200.0, left=left)
+    sign = 1.0 if left else -1.0
+    x, y, th, kappa = _centre(cl, s0, 300.0)  # 200 m into the arc: 0.8 rad
+    assert x == pytest.approx(100.0 + 250.0 * math.sin(0.8), abs=1e-6)
+    assert y == pytest.approx(sign * 250.0 * (1.0 - math.cos(0.8)), abs=1e-6)
+    assert th == pytest.approx(sign * 0.8, abs=1e-12)
+    # between samples too (the cubic interpolation), and straight on after the bend
+    x, y, _, kappa = _centre(cl, s0, 100.0 + 0.37 * SAMPLE_M * 51)
+    a = 0.37 * SAMPLE_M * 51 / 250.0
+    assert math.hypot(x - 100.0 - 250.0 * math.sin(a), y - sign * 250.0 * (1 - math.cos(a))) < 1e-6
+    assert kappa == pytest.approx(sign / 250.0)
+    x, y, th, kappa = _centre(cl, s0, 400.0)
+    assert th == pytest.approx(sign * 0.8) and kappa == 0.0
+    assert x == pytest.approx(100.0 + 250.0 * math.sin(0.8) + 100.0 * math.cos(0.8), abs=1e-6)
+
+
+def test_a_clothoid_turns_by_half_its_curvature_times_its_length():
+    xs, ks = curvature_knots([Curve(50.0, 100.0, 125.0, 60.0)])
+    assert xs == [0.0, 50.0, 110.0, 210.0, 270.0] and ks[2] == pytest.approx(1 / 125.0)
+    assert heading(xs, ks, [110.0])[0] == pytest.approx(60.0 / (2 * 125.0))
+    assert heading(xs, ks, [400.0])[0] == pytest.approx((60.0 + 100.0) / 125.0)
+    # the clothoid's end from the Fresnel integrals' series, theta = L / 2R
+    s0, cl = centreline(xs, ks)
+    x, y, _, _ = _centre(cl, s0, 110.0)
+    theta = 60.0 / (2 * 125.0)
+    assert x == pytest.approx(50.0 + 60.0 * (1 - theta**2 / 10 + theta**4 / 216), abs=1e-5)
+    assert y == pytest.approx(60.0 * theta / 3 * (1 - theta**2 / 14 + theta**4 / 440), abs=1e-5)
+
+
+def test_a_straight_road_has_no_samples_and_no_bends():
+    xs, ks = curvature_knots([])
+    s0, cl = centreline(xs, ks)
+    assert cl.shape == (0, 5)
+    assert _centre(cl, s0, 123.4) == (123.4, 0.0, 0.0, 0.0)
+
+
+def test_a_radar_on_a_bend_sees_the_chord():
+    s0, cl = _arc(radius=250.0, start=0.0, length=2000.0)
+    # 50 m ahead along the arc: a chord of 2 R sin(s / 2R) at half the arc's angle
+    rng, rate, az = _seen(cl, s0, 100.0, 20.0, 150.0, 0.0, 20.0, 0.0)
+    assert rng == pytest.approx(500.0 * math.sin(0.1), abs=1e-6)
+    assert az == pytest.approx(0.1, abs=1e-9) and rate == pytest.approx(0.0, abs=1e-9)
+    # a car in the lanes beside at the same angular speed: no range rate, and its
+    # offset from the host's predicted path (the circle) is the lane width
+    for d in (3.5, -3.5):
+        rng, rate, az = _seen(cl, s0, 100.0, 20.0, 150.0, d, 20.0, 0.0)
+        assert rate == pytest.approx(0.0, abs=1e-9)
+        x, y = rng * math.cos(az), rng * math.sin(az)
+        assert _offset(x, y, 1 / 250.0) == pytest.approx(d, abs=1e-9)
+        assert abs(_offset(x, y, 0.0)) > abs(d) + 3.0 or d < 0  # a straight path misjudges it
+
+
+def test_the_lane_path_holds_where_the_circle_does_not():
+    """Past a bend's end the road runs straight on while the host, still on the arc,
+    predicts a circle: the lane's geometry still places the car ahead in its lane."""
+    s0, cl = _arc(radius=250.0, start=0.0, length=300.0)
+    for d in (0.0, 3.5, -1.2):
+        assert _lane_offset(cl, s0, 280.0, 340.0, d) == pytest.approx(d, abs=1e-6)
+    rng, _, az = _seen(cl, s0, 280.0, 20.0, 340.0, 0.0, 20.0, 0.0)
+    assert abs(_offset(rng * math.cos(az), rng * math.sin(az), 1 / 250.0)) > 2.5
+
+
+def test_on_a_straight_road_the_radar_reads_the_gap_exactly():
+    empty = np.zeros((0, 5))
+    assert _seen(empty, 0.0, 100.0, 25.0, 137.3, 0.0, 20.0, 0.0) == (137.3 - 100.0, -5.0, 0.0)
+    rng, rate, az = _seen(empty, 0.0, 100.0, 25.0, 140.0, 3.0, 25.0, 1.0)
+    assert rng == pytest.approx(math.hypot(40.0, 3.0)) and az == pytest.approx(math.atan2(3, 40))
+    assert rate == pytest.approx(1.0 * 3.0 / rng)  # only the lateral motion moves it
+    # a radar mounted 0.5 m to the left sees the point 0.5 m nearer its axis
+    _, _, az = _seen(empty, 0.0, 100.0, 25.0, 140.0, 3.0, 25.0, 0.0, 0.0, 0.5)
+    assert az == pytest.approx(math.atan2(2.5, 40.0))
+
+
+def test_a_lane_change_is_a_minimum_jerk_quintic():
+    lat_t, lat_d = np.array([[0.0, 2.0, 5.0]]), np.array([[3.5, 3.5, 0.0]])
+    assert _lateral(lat_t, lat_d, 1.0) == (3.5, 0.0)
+    assert _lateral(lat_t, lat_d, 9.0) == (0.0, 0.0)
+    d, rate = _lateral(lat_t, lat_d, 3.5)  # halfway: half across at 15/8 of the mean speed
+    assert d == pytest.approx(1.75) and rate == pytest.approx(-1.875 * 3.5 / 3.0)
+    # the rate is the derivative of the offset, and it starts and ends at rest
+    h = 1e-6
+    for t in (2.3, 3.1, 4.6):
+        numeric = (_lateral(lat_t, lat_d, t + h)[0] - _lateral(lat_t, lat_d, t - h)[0]) / (2 * h)
+        assert _lateral(lat_t, lat_d, t)[1] == pytest.approx(numeric, rel=1e-6)
+    assert abs(_lateral(lat_t, lat_d, 2.0 + 1e-9)[1]) < 1e-6
+
+
+def test_path_offset_is_the_signed_distance_to_the_circle():
+    for kappa in (1 / 125.0, -1 / 300.0):
+        r = 1.0 / kappa
+        for angle, d in ((0.2, 1.0), (0.4, -2.0)):
+            radius = abs(r) - d * np.sign(r)  # d to the left of the path
+            x = radius * math.sin(angle)
+            y = r - np.sign(r) * radius * math.cos(angle)
+            assert _offset(x, y, kappa) == pytest.approx(d, abs=1e-9)
+    assert _offset(40.0, 1.2, 0.0) == 1.2
+
+
+def _scenario(tmp_path, body):
+    f = tmp_path / "road.yaml"
+    f.write_text("duration_s: 10\nhost: {speed_kmh: 80, set_speed_kmh: 80, lane: 2}\n" + body)
+    return load_scenario_file(f)[0]
+
+
+def test_lanes_and_lane_changes_read_from_a_file(tmp_path):
+    s = _scenario(tmp_path, "road: {lanes: 3, lane_width_m: 3.6, curves: [{start_m: 100, "
+                  "radius_m: 400, length_m: 200, transition_m: 50, turn: right}]}\n"
+                  "vehicles:\n  - {gap_m: 30, speed_kmh: 70, lane: 3, offset_m: -0.3, events: "
+                  "[{at_s: 2, cut_in: {duration_s: 4}}, {at_s: 8, cut_out: true}]}\n")  # fmt: skip
+    lead = s.vehicles()[0]
+    assert lead.t_in == 0.0 and lead.gap0 == 30.0
+    assert lead.lateral_t == (0.0, 2.0, 6.0, 8.0, 11.0)
+    assert lead.lateral_d == pytest.approx((3.3, 3.3, -0.3, -0.3, 3.3))  # out to lane 3
+    assert s.curvature_x == [0.0, 100.0, 150.0, 350.0, 400.0]
+    assert s.curvature[2] == pytest.approx(-1 / 400.0)
+    assert s.radar.half_width == pytest.approx(1.8)
+
+
+@pytest.mark.parametrize(
+    "body, message",
+    [
+        (
+            "road: {curves: [{start_m: 0, radius_m: 200, length_m: 100}, "
+            "{start_m: 50, radius_m: 300, length_m: 10}]}\n",
+            r"road: .*starts at 50 m, inside",
+        ),
+        ("road: {lanes: 1}\n", r"host.lane: 2, the road has 1 lane"),
+        ("road: {lanes: 2}\nlead: {gap_m: 20, speed_kmh: 50, lane: 3}\n", r"lead.lane: 3"),
+        ("lead: {gap_m: 20, speed_kmh: 50, lane: 1}\n", r"host.lane: 2, the road has 1 lane"),
+        (
+            "road: {lanes: 2}\nlead: {gap_m: 20, speed_kmh: 50, in_lane_s: [0, 5]}\n",
+            r"lead.in_lane_s: on a road with lanes",
+        ),
+        (
+            "road: {lanes: 2}\nlead: {gap_m: 20, speed_kmh: 50, lane: 1, events: "
+            "[{at_s: 1, cut_in: {gap_m: 10}}]}\n",
+            r"cut_in.gap_m: on a road with lanes",
+        ),
+        (
+            "road: {lanes: 2}\nlead: {gap_m: 20, speed_kmh: 50, "
+            "events: [{at_s: 1, cut_in: true}]}\n",
+            r"lead.lane: a vehicle that cuts in starts in another lane",
+        ),
+        (
+            "road: {lanes: 2}\nlead: {gap_m: 20, speed_kmh: 50, events: [{at_s: 1, lane_change: "
+            "{to_lane: 1, duration_s: 4}}, {at_s: 3, lane_change: {to_lane: 2}}]}\n",
+            r"lead.events\[1\]: starts at 3 s, before the lane change before it ends \(5 s\)",
+        ),
+        (
+            "road: {curves: [{start_m: 0, radius_m: 5, length_m: 10}]}\n",
+            r"road.curves\[0\].radius_m",
+        ),
+        (
+            "road: {curves: [{start_m: 99000, radius_m: 500, length_m: 5000}]}\n",
+            r"road: curves: the bends end at 104000 m, beyond 100000 m",
+        ),
+    ],
+)
+def test_road_and_lane_mistakes_name_the_field(tmp_path, body, message):
+    with pytest.raises(FormatError, match=message):
+        _scenario(tmp_path, body)
