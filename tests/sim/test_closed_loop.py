@@ -13,6 +13,8 @@ COLUMNS = {
     "scenario",
     "t",
     "lead_id",
+    "target_id",
+    "set_speed",
     "speed",
     "acceleration",
     "a_des",

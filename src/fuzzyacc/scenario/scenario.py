@@ -6,9 +6,12 @@ SI units (s, m, m/s). The lead follows a piecewise-linear speed profile (knots
 [``lead_in``, ``lead_out``): a cut-in enters at ``lead_in`` ``lead_gap0`` ahead of the
 host, a cut-out leaves at ``lead_out``. ``lead_gap0 < 0`` starts the lead at the safe
 distance of the controller's policy. ``others`` are more vehicles of the same kind; the
-radar sees the nearest of those in lane. The road has a grade (rise over run, piecewise
-linear against the distance the host has driven) and an adhesion (a factor on the
-tyres' friction coefficient).
+radar's target is the nearest of those in lane. The road has a grade (rise over run,
+piecewise linear against the distance the host has driven) and an adhesion (a factor on
+the tyres' friction coefficient). On a road with ``lanes`` every vehicle is somewhere
+across it from the start (:class:`OtherVehicle`), the road may bend (``curvature_x``,
+``curvature``: :mod:`.road`), and the target is the nearest the radar's tracker places
+in the host's path.
 """
 
 from __future__ import annotations

@@ -2,11 +2,14 @@
 for whole runs of a batch, in one call.
 
 The batch is cut into chunks (``bounds``) that threads run from start to end (one fork
-for the whole run, not one per step). A row's vehicle ahead is the nearest in lane of
-its scenario's vehicles (``first[b]:first[b + 1]`` of the flattened vehicle arrays), or,
-in a platoon, another row of the same chunk (``ahead``): every radar is read from the
-state at the start of the control step, before any car moves. The radar's report goes
-through its noise, dropouts and latency (``Rd``, :func:`..scenario._kernels.sensed`;
+for the whole run, not one per step). A row's vehicle ahead is the nearest of its
+scenario's vehicles (``first[b]:first[b + 1]`` of the flattened vehicle arrays) that
+overlaps the host across the road, and its radar's target the nearest its tracker
+places in the host's path (:mod:`..control._target`; the road's plan view and the
+vehicles across it in ``geo``), or, in a platoon, another row of the same chunk
+(``ahead``): every radar is read from the state at the start of the control step,
+before any car moves. The target's report goes through the radar's noise, dropouts and
+latency (``Rd``, :func:`..scenario._kernels.sensed`;
 ``nbuf`` control steps of history); the plant runs on the road's grade at the car's
 position (read once per control step) and the road's adhesion (``road_x, road_g,
 mu``). Within a chunk every control step evaluates the two fuzzy engines once for all
