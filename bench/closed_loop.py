@@ -7,12 +7,16 @@
   best of three runs. Goal > 5*10^4 on this 2-core machine.
 - Beside them, measured in the same run: the same batch with gain tables (241 x 241,
   ``gain_table`` in the settings) instead of exact evaluation, with the fixed-gain PID
-  (no fuzzy engines), which show where the time goes; and the same batch on roads with
-  three lanes and bends (radii 400-1500 m) with four vehicles each, the lead and three
-  in the lanes beside, the radar seeing all four with azimuth noise and its tracker
-  choosing the target (``batch10000_lanes_vehicle_s_per_s``; ``lanes_over_straight``
-  its ratio to the straight-road figure, at least 0.75 the goal). The four take turns,
-  round by round.
+  (no fuzzy engines), which show where the time goes; and the same batch on straight
+  roads of three lanes with four vehicles each, the lead and three in the lanes beside,
+  the radar seeing all four with azimuth noise and its tracker choosing the target
+  (``batch10000_lanes_vehicle_s_per_s``; ``lanes_over_straight`` its ratio to the
+  straight-road figure: what the radar and target selection cost, at least 0.75 the
+  goal), and on the same roads with a bend every 400 m (radii 400-1500 m: the road's
+  geometry and the curve speed on top; ``batch10000_bends_vehicle_s_per_s``,
+  ``bends_over_straight``). The radar draws no range or range-rate noise in either, as
+  in the straight-road batch (that noise is measured in docs/performance.md). The five
+  take turns, round by round.
 
 Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
 """
@@ -59,18 +63,17 @@ def random_follow(n: int, seed: int = 0) -> list[Scenario]:
     return out
 
 
-def on_lanes(scenarios, seed: int = 1) -> list[Scenario]:
-    """``scenarios`` on a road of three lanes (the host in the middle) with a bend every
-    400 m, left and right in turn, radii 400-1500 m, and three more vehicles in the
-    lanes beside at 20-120 m, holding 10-30 m/s; radar noise in range, range rate and
-    azimuth."""
+def on_lanes(scenarios, bends: bool = True, seed: int = 1) -> list[Scenario]:
+    """``scenarios`` on a road of three lanes (the host in the middle), with ``bends`` a
+    bend every 400 m, left and right in turn, radii 400-1500 m, and three more vehicles
+    in the lanes beside at 20-120 m, holding 10-30 m/s; radar noise in azimuth."""
     rng = np.random.default_rng(seed)
-    radar = Radar(range_noise=0.2, rate_noise=0.1, azimuth_noise=math.radians(0.3))
+    radar = Radar(azimuth_noise=math.radians(0.3))
     out = []
     for s in scenarios:
-        bends = [Curve(150.0 + 400.0 * k, 200.0, float(rng.uniform(400, 1500)), 50.0, k % 2 == 0)
-                 for k in range(8)]  # fmt: skip
-        xs, ks = curvature_knots(bends)
+        curves = [Curve(150.0 + 400.0 * k, 200.0, float(rng.uniform(400, 1500)), 50.0, k % 2 == 0)
+                  for k in range(8)]  # fmt: skip
+        xs, ks = curvature_knots(curves if bends else [])
         others = [OtherVehicle([0.0], [float(rng.uniform(10, 30))], float(rng.uniform(20, 120)),
                                lateral_d=(side * 3.5,), name=f"beside-{k}")
                   for k, side in enumerate((1.0, -1.0, 1.0))]  # fmt: skip
@@ -84,7 +87,8 @@ def main() -> None:
     simulate([follow])  # compile / load the kernels
     single = timed(lambda: simulate([follow]), 5)
     scenarios = random_follow(BATCH)
-    lanes = on_lanes(scenarios)
+    lanes = on_lanes(scenarios, bends=False)
+    bends = on_lanes(scenarios)
     every = 50  # one sample a second
     tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
     variants = {
@@ -92,6 +96,7 @@ def main() -> None:
         "table": lambda n: run_arrays(scenarios[:n], every=every, settings=tables),
         "pid": lambda n: run_arrays(scenarios[:n], every=every, controller="pid"),
         "lanes": lambda n: run_arrays(lanes[:n], every=every),
+        "bends": lambda n: run_arrays(bends[:n], every=every),
     }
     for run in variants.values():
         run(200)  # compile / load, build the tables
@@ -105,6 +110,8 @@ def main() -> None:
         "batch10000_pid_vehicle_s_per_s": BATCH * DURATION / batch_pid,
         "batch10000_lanes_vehicle_s_per_s": BATCH * DURATION / best["lanes"],
         "lanes_over_straight": batch / best["lanes"],
+        "batch10000_bends_vehicle_s_per_s": BATCH * DURATION / best["bends"],
+        "bends_over_straight": batch / best["bends"],
         "threads": numba.get_num_threads(),
     }
     print(f"{numba.get_num_threads()} threads; control 50 Hz, plant 250 Hz, exact centroids")
@@ -121,12 +128,13 @@ def main() -> None:
         f"{result['batch10000_gain_table_vehicle_s_per_s']:10.4g} vehicle-s/s"
     )
     print(f"same batch, fixed PID:    {result['batch10000_pid_vehicle_s_per_s']:10.4g} vehicle-s/s")
-    ratio = result["lanes_over_straight"]
-    print(
-        f"lanes and bends, 4 vehicles: {result['batch10000_lanes_vehicle_s_per_s']:10.4g} "
-        f"vehicle-s/s  ({ratio:.2f} of the straight road's; goal >= {GOAL_LANES}: "
-        f"{'met' if ratio >= GOAL_LANES else 'missed'})"
-    )
+    for key, what in (("lanes", "three lanes, 4 vehicles"), ("bends", "the same with bends")):
+        ratio = result[f"{key}_over_straight"]
+        print(
+            f"{what}: {result[f'batch10000_{key}_vehicle_s_per_s']:10.4g} vehicle-s/s  "
+            f"({ratio:.2f} of the straight road's; goal >= {GOAL_LANES}: "
+            f"{'met' if ratio >= GOAL_LANES else 'missed'})"
+        )
     print(json.dumps(result))
 
 

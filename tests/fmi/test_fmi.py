@@ -97,17 +97,22 @@ def test_our_acc_against_our_car_fmu_matches_the_native_loop(fmus):
         assert dv_kmh <= 0.1 and dgap <= 0.2, (name, dv_kmh, dgap)
 
 
+BEND = ("curve-125m-slow-down",)
+
+
 def _cosim(fmus, controller: str, step: float = 0.02, names=PAPER) -> dict:
     """(a) against (c) at communication ``step``: the largest differences in speed
     (km/h) and gap (m), compared at the native loop's control steps."""
     return _python(f"""
         import json, numpy as np
+        from dataclasses import replace
         from fuzzyacc.fmi import cosimulate
         from fuzzyacc.scenario.library import resolve
         from fuzzyacc.sim.closed_loop import simulate
         out = {{}}
         for name in {tuple(names)!r}:
             (sc, _), = resolve(name)
+            sc = replace(sc, policy="paper", time_gap=None)  # the FMUs' policy
             a = simulate([sc])
             c = cosimulate(sc, {controller!r}, "car.fmu", step={step!r})
             c = c.iloc[::round(0.02 / {step!r})]
@@ -120,9 +125,10 @@ def _cosim(fmus, controller: str, step: float = 0.02, names=PAPER) -> dict:
 
 def test_cosimulation_of_both_fmus(fmus):
     """(a) against (c): the ACC FMU and the car FMU under the master, on the paper's
-    four tests. With the lower controller in the car (the ACC FMU sends a_des) they
+    four tests and a bend the host slows for (the master gives the ACC the set speed the
+    bend allows). With the lower controller in the car (the ACC FMU sends a_des) they
     agree as (b) does."""
-    for name, (dv_kmh, dgap) in _cosim(fmus, "acc.fmu").items():
+    for name, (dv_kmh, dgap) in _cosim(fmus, "acc.fmu", names=PAPER + BEND).items():
         assert dv_kmh <= 0.1 and dgap <= 0.2, (name, dv_kmh, dgap)
 
 

@@ -27,18 +27,22 @@ def _seen(cl, s0, x, v, s_q, d_q, v_q, dd_q, mount_x=0.0, mount_y=0.0):
     rx, ry, tx, ty = x, mount_y, 1.0, 0.0
     if n:
         rx, ry, tx, ty = K.radar_frame(cl, 0, n, s0, x, mount_x, mount_y)
-    r, rate, dx, dy = K.seen_from(cl, 0, n, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q,
-                                  v_q, dd_q)  # fmt: skip
+    r, rate, dx, dy, _, _, _ = K.seen_from(cl, 0, n, s0, x, v, mount_x, mount_y, rx, ry, tx, ty,
+                                           s_q, d_q, v_q, dd_q)  # fmt: skip
     return r, rate, math.atan2(dy, dx)
 
 
 @nb.njit
-def _lane_offset(cl, s0, x, s_q, d_q):
-    """The offset from the host's lane of what the radar sees of a point."""
+def _lane_offset(cl, s0, x, s_q, d_q, turn=0.0):
+    """The offset from the host's lane of what the radar sees of a point, its bearing
+    off by ``turn`` (rad)."""
     n = cl.shape[0]
     rx, ry, tx, ty = K.radar_frame(cl, 0, n, s0, x, 0.0, 0.0)
-    _, _, dx, dy = K.seen_from(cl, 0, n, s0, x, 0.0, 0.0, 0.0, rx, ry, tx, ty, s_q, d_q, 0.0, 0.0)
-    return K.lane_offset(cl, 0, n, s0, rx, ry, tx, ty, dx, dy, s_q - 5.0)
+    _, _, dx, dy, qtx, qty, qk = K.seen_from(cl, 0, n, s0, x, 0.0, 0.0, 0.0, rx, ry, tx, ty, s_q,
+                                             d_q, 0.0, 0.0)  # fmt: skip
+    ex = (math.cos(turn) - 1.0) * dx - math.sin(turn) * dy
+    ey = math.sin(turn) * dx + (math.cos(turn) - 1.0) * dy
+    return K.lane_offset(tx, ty, qtx, qty, qk, d_q, ex, ey), rx, ry, tx, ty, dx + ex, dy + ey
 
 
 @nb.njit
@@ -87,6 +91,77 @@ def test_a_clothoid_turns_by_half_its_curvature_times_its_length():
     assert y == pytest.approx(60.0 * theta / 3 * (1 - theta**2 / 14 + theta**4 / 440), abs=1e-5)
 
 
+def _fresnel_c(theta):
+    """The clothoid's x over its length, at the turn ``theta`` (the series to theta**6)."""
+    return 1 - theta**2 / 10 + theta**4 / 216 - theta**6 / 9360
+
+
+def _fresnel_s(theta):
+    """Its y over ``length * theta / 3``."""
+    return 1 - theta**2 / 14 + theta**4 / 440 - theta**6 / 25200
+
+
+def test_a_knot_between_samples_splits_the_integration():
+    """A clothoid whose crest falls between samples: every sample on it is where the
+    Fresnel integrals say (the integration splits at the knot); between the samples
+    around it the heading, linear there, is off by at most ``SAMPLE_M**2 / 8`` times
+    the curvature's slope, and the cubic by the curvature's kink (about ``SAMPLE_M**3``
+    times its change of slope / 200)."""
+    length, radius = 60.9, 125.0
+    xs, ks = curvature_knots([Curve(50.3, 0.0, radius, length)])
+    s0, cl = centreline(xs, ks)
+    crest = 50.3 + length
+    assert s0 == 50.3 and ((crest - s0) / SAMPLE_M) % 1 > 0.1  # the crest between samples
+    for i in range(1, int((crest - s0) / SAMPLE_M) + 1):
+        u = i * SAMPLE_M
+        theta = u * u / (2 * radius * length)
+        x, y, th, _ = _centre(cl, s0, s0 + u)
+        assert x == pytest.approx(s0 + u * _fresnel_c(theta), abs=1e-9)
+        assert y == pytest.approx(u * theta / 3 * _fresnel_s(theta), abs=1e-9)
+        assert th == pytest.approx(theta, abs=1e-12)
+    theta = length / (2 * radius)
+    x, y, th, _ = _centre(cl, s0, crest)
+    assert abs(th - theta) < SAMPLE_M**2 / 8 / (radius * length)
+    kink = 2.0 / (radius * length)
+    crest_x, crest_y = s0 + length * _fresnel_c(theta), length * theta / 3 * _fresnel_s(theta)
+    assert 1e-7 < math.hypot(x - crest_x, y - crest_y) < SAMPLE_M**3 * kink / 100.0
+
+
+def test_the_series_cosine_and_sine_are_the_librarys():
+    for d in (0.0, 1e-9, -0.05, 0.13, -0.2, 0.2000001, 0.7, -2.5):
+        c, s = K.cos_sin(d)
+        assert c == pytest.approx(math.cos(d), abs=1e-13)
+        assert s == pytest.approx(math.sin(d), abs=1e-13)
+
+
+@nb.njit
+def _foot_offset(cl, s0, px, py, s):
+    """The signed distance of a plan point from the reference line, its foot by
+    Newton's steps from station ``s``."""
+    n = cl.shape[0]
+    for _ in range(20):
+        qx, qy, qtx, qty, _ = K.centre_at(cl, 0, n, s0, s)
+        s += (px - qx) * qtx + (py - qy) * qty
+    qx, qy, qtx, qty, _ = K.centre_at(cl, 0, n, s0, s)
+    return -(px - qx) * qty + (py - qy) * qtx
+
+
+@pytest.mark.parametrize("turn", [0.005, -0.02])
+def test_a_report_off_in_bearing_is_placed_across_the_lane(turn):
+    """A report whose bearing is off: its offset from the lane, from the osculating
+    circle at the vehicle, is the plan point's true distance from the line, on an arc
+    and on a clothoid (then to a fraction of a millimetre)."""
+    for curve, x, s_q, tol in ((Curve(0.0, 2000.0, 250.0), 100.0, 180.0, 1e-7),
+                               (Curve(100.0, 100.0, 125.0, 50.0), 60.0, 130.0, 3e-4)):  # fmt: skip
+        s0, cl = centreline(*curvature_knots([curve]))
+        for d in (0.0, 3.5, -3.5):
+            lateral, rx, ry, tx, ty, dx, dy = _lane_offset(cl, s0, x, s_q, d, turn)
+            px, py = rx + dx * tx - dy * ty, ry + dx * ty + dy * tx
+            truth = _foot_offset(cl, s0, px, py, s_q)
+            assert abs(truth - d) > 0.3 * abs(turn) * (s_q - x)  # the error is not nothing
+            assert lateral == pytest.approx(truth, abs=tol)
+
+
 def test_a_straight_road_has_no_samples_and_no_bends():
     xs, ks = curvature_knots([])
     s0, cl = centreline(xs, ks)
@@ -115,7 +190,7 @@ def test_the_lane_path_holds_where_the_circle_does_not():
     predicts a circle: the lane's geometry still places the car ahead in its lane."""
     s0, cl = _arc(radius=250.0, start=0.0, length=300.0)
     for d in (0.0, 3.5, -1.2):
-        assert _lane_offset(cl, s0, 280.0, 340.0, d) == pytest.approx(d, abs=1e-6)
+        assert _lane_offset(cl, s0, 280.0, 340.0, d)[0] == pytest.approx(d, abs=1e-6)
     rng, _, az = _seen(cl, s0, 280.0, 20.0, 340.0, 0.0, 20.0, 0.0)
     assert abs(_offset(rng * math.cos(az), rng * math.sin(az), 1 / 250.0)) > 2.5
 
@@ -173,7 +248,7 @@ def test_lanes_and_lane_changes_read_from_a_file(tmp_path):
     assert lead.lateral_d == pytest.approx((3.3, 3.3, -0.3, -0.3, 3.3))  # out to lane 3
     assert s.curvature_x == [0.0, 100.0, 150.0, 350.0, 400.0]
     assert s.curvature[2] == pytest.approx(-1 / 400.0)
-    assert s.radar.half_width == pytest.approx(1.8)
+    assert s.radar.half_width is None and s.in_path_half_width == pytest.approx(1.8)
 
 
 @pytest.mark.parametrize(

@@ -76,3 +76,21 @@ def test_compiled_loop_equals_stepping_the_controller_and_the_car():
         car.follow(state, a_des, 0.02, dt=DEFAULT_DT, every=5)
     np.testing.assert_allclose(fast.speed, speeds, rtol=0, atol=1e-9)
     np.testing.assert_allclose(fast.a_des, commands, rtol=0, atol=1e-9)
+
+
+def test_the_records_do_not_depend_on_how_the_batch_is_cut(monkeypatch):
+    """Rows are independent: chunks of 4 rows give the records of the default cut, to
+    the bit (roads with lanes and bends among them)."""
+    import dataclasses
+
+    from fuzzyacc.scenario.library import resolve
+    from fuzzyacc.sim import closed_loop as CL
+
+    cases = [s for s, _ in resolve("targets")]
+    batch = [dataclasses.replace(cases[k % len(cases)], name=f"r{k}", duration=8.0, seed=k)
+             for k in range(100)]  # fmt: skip
+    _, default = CL.run_arrays(batch, every=5)
+    monkeypatch.setattr(CL, "CHUNK_ROWS", 4)
+    _, cut = CL.run_arrays(batch, every=5)
+    assert np.array_equal(default, cut, equal_nan=True)
+    assert np.isfinite(default[:, :, 0]).all() and np.ptp(default[:, :, 0]) > 1.0

@@ -83,7 +83,7 @@ def test_a_car_changing_into_the_lane_is_taken_once_in_the_path():
     # it is taken when its offset is within the half width (with the filter's lag)
     u = (taken - start) / (end - start)
     offset = s.vehicles()[0].lateral_d[1] * (1 - u**3 * (10 - 15 * u + 6 * u * u))
-    assert 0.5 * s.radar.half_width < offset < s.radar.half_width + 0.6
+    assert 0.5 * s.in_path_half_width < offset < s.in_path_half_width + 0.6
     assert (target[t >= taken] == 0).all()
 
 

@@ -45,21 +45,24 @@ CV_SET_SPEED, CV_LATERAL, CV_DECEL, CV_LEAD, CV_CURVED, CV_WIDTH, CV_N = range(7
 
 
 @_inline
-def curve_speed(cv, b, xs, ks, x, v, kappa_here):
+def curve_speed(cv, b, xs, ks, x, v, kappa_here, k0):
     """The set speed (m/s) the bends of row ``b``'s road allow a host at station ``x``
     (m) driving at ``v``: the driver's, or less where a bend's radius at the allowed
     lateral acceleration limits it, now (``kappa_here``, 1/m) or ahead (the curvature
-    knots ``xs, ks`` of the row), reached at the planned deceleration ``CV_LEAD``
-    seconds before the knot."""
+    knots ``xs, ks`` of the row after ``k0``, the last at or before ``x``), reached at
+    the planned deceleration ``CV_LEAD`` seconds before the knot."""
     limit = cv[b, CV_SET_SPEED]
     lateral = cv[b, CV_LATERAL]
     if abs(kappa_here) > 0.0:
         limit = min(limit, math.sqrt(lateral / abs(kappa_here)))
     ahead_by = cv[b, CV_LEAD] * v
-    for k in range(xs.shape[1]):
+    braking = 2.0 * cv[b, CV_DECEL]
+    least = math.inf  # the least square of a speed that a knot ahead allows
+    for k in range(k0 if xs[b, k0] > x else k0 + 1, xs.shape[1]):
+        room = max(xs[b, k] - x - ahead_by, 0.0)
+        if braking * room >= min(least, limit * limit):
+            break  # knots further on allow more: the knots are in order of station
         kappa = abs(ks[b, k])
-        room = xs[b, k] - x
-        if kappa > 0.0 and room > 0.0:
-            room = max(room - ahead_by, 0.0)
-            limit = min(limit, math.sqrt(lateral / kappa + 2.0 * cv[b, CV_DECEL] * room))
-    return limit
+        if kappa > 0.0 and xs[b, k] > x:
+            least = min(least, lateral / kappa + braking * room)
+    return min(limit, math.sqrt(least))

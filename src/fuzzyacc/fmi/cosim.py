@@ -76,7 +76,7 @@ def cosimulate(scenario, controller_fmu, plant_fmu, step: float = 0.02, settings
                              out.get("converter_locked"))  # fmt: skip
             rng, rate, v, a = sensing.step(i)
             cmd = acc.step(step, radar_range=rng, range_rate=rate, speed=v, acceleration=a,
-                           set_speed=[scenario.set_speed], time_gap=[gap],
+                           set_speed=sensing.set_speed[:1], time_gap=[gap],
                            gear=out.get("gear", [1]), engine_speed=out.get("engine_speed", [0]),
                            converter_locked=out.get("converter_locked", [0]))  # fmt: skip
             mode = cmd["mode"]

@@ -24,6 +24,7 @@ HOST, AHEAD, COMMAND = (
     {"color": COLORS[4], "dash": "dash"},
     {"color": COLORS[1], "width": 1},
 )
+TARGET = {"color": COLORS[3], "dash": "dot", "width": 1}
 COLLISION, TAKEOVER, FOLLOWING = "#c00000", "#e08000", "rgba(44,160,44,0.18)"
 PANEL_PX = 190  # height of one panel
 
@@ -46,6 +47,15 @@ def level(t, value: float, name: str, color: str = "grey", **style) -> dict:
     """A horizontal line across the run (a set speed, a limit)."""
     return line([t[0], t[-1]], [value, value], name, line={"color": color, "dash": "dot",
                 "width": 1}, hoverinfo="skip", **style)  # fmt: skip
+
+
+def set_speed_line(frame, t, scenario, **style) -> dict:
+    """The set speed over the run (km/h): the record's, which the road's bends lower,
+    or the driver's as a level."""
+    if "set_speed" not in frame:
+        return level(t, ms_to_kmh(scenario.set_speed), "set speed", **style)
+    return line(t, ms_to_kmh(frame["set_speed"].to_numpy(float)), "set speed",
+                line={"color": "grey", "dash": "dot", "width": 1}, **style)  # fmt: skip
 
 
 def layout(title: str, panels: list[str]) -> dict:
@@ -104,9 +114,10 @@ def markers(row: dict, color: str | None = None,
 
 
 def run_spec(frame, scenario, row: dict, profile=None) -> dict:
-    """Speeds, accelerations (with the command and its limits), gap and safe distance,
-    mode and gear of one run, as a plotly.js figure ``{"data", "layout"}``; the lines
-    end at a collision, where the run ended."""
+    """Speeds (with the set speed the road's bends allow), accelerations (with the
+    command and its limits), gap and safe distance (and, among several vehicles, the
+    range of the radar's target), mode and gear of one run, as a plotly.js figure
+    ``{"data", "layout"}``; the lines end at a collision, where the run ended."""
     frame = until_contact(frame)
     t = frame["t"].to_numpy(dtype=float)
     speed = frame["speed"].to_numpy(dtype=float)
@@ -121,7 +132,7 @@ def run_spec(frame, scenario, row: dict, profile=None) -> dict:
     panels = ["speed (km/h)", "acceleration (m/s²)"] + ["distance (m)"] * has_lead
     panels.append("gear, mode")
     data = [line(t, c["speed"], "host speed", line=HOST, **axes(0)),
-            level(t, ms_to_kmh(scenario.set_speed), "set speed", **axes(0)),
+            set_speed_line(frame, t, scenario, **axes(0)),
             line(t, c["accel"], "host accel. (0.5 s mean)", line=HOST, **axes(1)),
             line(t, c["a_des"], "desired accel.", line=COMMAND, **axes(1))]  # fmt: skip
     if has_lead:
@@ -130,6 +141,10 @@ def run_spec(frame, scenario, row: dict, profile=None) -> dict:
             line(t, c["gap"], "gap", line=HOST, **axes(2)),
             line(t, c["safe"], "safe distance", line=AHEAD, **axes(2)),
         ]
+        if scenario.n_vehicles > 1 and "radar_range" in frame:  # which one it follows
+            seen = frame["radar_range"].to_numpy(float)
+            data.append(line(t, np.where(seen >= 0.0, seen, np.nan), "radar: its target",
+                             line=TARGET, **axes(2)))  # fmt: skip
     if profile is not None:
         data += [level(t, profile.a_min, f"limits ({profile.name})", legendgroup="limits",
                        **axes(1)),

@@ -35,7 +35,10 @@ def run_figure(frame, scenario, title: str, profile=None, mode_gear: bool = Fals
     ax.plot(t, ms_to_kmh(frame["speed"]), label="host")
     if has_lead:
         ax.plot(t, ms_to_kmh(frame["lead_speed"]), "--", label="vehicle ahead")
-    ax.axhline(ms_to_kmh(scenario.set_speed), color="grey", lw=0.8, ls=":", label="set speed")
+    if "set_speed" in frame:  # the record's: the road's bends lower it
+        ax.plot(t, ms_to_kmh(frame["set_speed"]), color="grey", lw=0.8, ls=":", label="set speed")
+    else:
+        ax.axhline(ms_to_kmh(scenario.set_speed), color="grey", lw=0.8, ls=":", label="set speed")
     ax.set(ylabel="speed (km/h)")
     ax.legend(loc="best", fontsize=8)
     ax = axes[1]

@@ -119,6 +119,28 @@ def normal(seed, step, channel):
     return math.sqrt(-2.0 * math.log(u1)) * math.cos(2.0 * math.pi * u2)
 
 
+#: how far apart the channels of :func:`normal_pair`'s successive draws are
+_REDRAW = 1 << 20
+
+
+@_inline
+def normal_pair(seed, step, channel):
+    """Two independent standard normal numbers, by Marsaglia's polar method on two of
+    :func:`uniform`'s channels (``2 channel`` and the next, as :func:`normal`'s), drawn
+    again on channels :data:`_REDRAW` further on until the point falls inside the unit
+    circle (in 1.27 draws on average): a logarithm and a square root for the pair, no
+    trigonometric call."""
+    c = 2 * channel
+    while True:
+        v1 = 2.0 * uniform(seed, step, c) - 1.0
+        v2 = 2.0 * uniform(seed, step, c + 1) - 1.0
+        r2 = v1 * v1 + v2 * v2
+        if 0.0 < r2 < 1.0:
+            f = math.sqrt(-2.0 * math.log(r2) / r2)
+            return v1 * f, v2 * f
+        c += _REDRAW
+
+
 @_inline
 def sensed(rng, rate, Rd, b, step):
     """What the radar reports of a true range and range rate (m, m/s): gone with

@@ -7,10 +7,84 @@ from __future__ import annotations
 import math
 
 import numba as nb
+import numpy as np
 
-from .road import SAMPLE_M
+#: the spacing of the centreline samples (m): the cubic interpolation between them is
+#: exact to about ``SAMPLE_M**4 * kappa**3 / 384`` (1e-7 m at 125 m radius)
+SAMPLE_M = 2.0
+#: the largest angle (rad) whose cosine and sine :func:`cos_sin` takes from the series
+#: (their error there below 1e-13)
+SERIES_ANGLE = 0.2
+# 3-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5
+_GL_X = (0.5 - 0.5 * math.sqrt(0.6), 0.5, 0.5 + 0.5 * math.sqrt(0.6))
+_GL_W = (5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0)
 
+_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
 _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+
+
+@_inline
+def cos_sin(d):
+    """Cosine and sine of ``d`` (rad): by their series up to :data:`SERIES_ANGLE` (the
+    small turns of the geometry and of a radar's bearing noise: no call to a
+    trigonometric function), else by the library's."""
+    if abs(d) > SERIES_ANGLE:
+        return math.cos(d), math.sin(d)
+    d2 = d * d
+    c = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0 - d2 / 40320.0)))
+    sn = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0 - d2 / 362880.0))))
+    return c, sn
+
+
+@_inline
+def _heading(xs, ks, theta, k, s):
+    """Heading (rad) at station ``s`` within the curvature segment from knot ``k``
+    (heading ``theta[k]`` there; the last knot's segment runs straight on)."""
+    ds = s - xs[k]
+    if k == xs.shape[0] - 1:
+        return theta[k]
+    span = xs[k + 1] - xs[k]
+    slope = (ks[k + 1] - ks[k]) / span if span > 0.0 else 0.0
+    return theta[k] + ds * (ks[k] + 0.5 * slope * ds)
+
+
+@_fn
+def plan_view(xs, ks, s0, out):
+    """Fill ``out`` (n, 5) with the reference line's samples every :data:`SAMPLE_M` from
+    station ``s0`` (a knot): x, y (m), heading (rad), its cosine and sine. The heading
+    is the exact integral of the piecewise-linear curvature ``ks`` at knots ``xs``; the
+    position its cosine's and sine's integrals, by Gauss-Legendre on each piece between
+    samples and knots (the heading a quadratic there: exact to rounding)."""
+    m = xs.shape[0]
+    theta = np.zeros(m)
+    for k in range(1, m):
+        theta[k] = theta[k - 1] + 0.5 * (ks[k] + ks[k - 1]) * (xs[k] - xs[k - 1])
+    k = 0
+    while k < m - 1 and xs[k + 1] <= s0:
+        k += 1
+    x, y = s0, 0.0
+    a = s0
+    th0 = _heading(xs, ks, theta, k, s0)  # the heading at the sample before
+    c0, s_0 = math.cos(th0), math.sin(th0)
+    for i in range(out.shape[0]):
+        b = s0 + i * SAMPLE_M
+        while a < b:  # the pieces up to the sample, split at the knots
+            end = min(b, xs[k + 1]) if k < m - 1 else b
+            w = end - a
+            for g in range(3):  # the turn from the sample before is small: the series
+                c, sn = cos_sin(_heading(xs, ks, theta, k, a + _GL_X[g] * w) - th0)
+                x += _GL_W[g] * w * (c0 * c - s_0 * sn)
+                y += _GL_W[g] * w * (s_0 * c + c0 * sn)
+            a = end
+            if k < m - 1 and a >= xs[k + 1]:
+                k += 1
+        th = _heading(xs, ks, theta, k, b)
+        out[i, 0] = x
+        out[i, 1] = y
+        out[i, 2] = th
+        c0, s_0, th0 = math.cos(th), math.sin(th), th
+        out[i, 3] = c0
+        out[i, 4] = s_0
 
 
 @_inline
@@ -41,10 +115,7 @@ def centre_at(cl, lo, hi, s0, s):
     x = h00 * cl[a, 0] + h10 * cl[a, 3] + h01 * cl[a + 1, 0] + h11 * cl[a + 1, 3]
     y = h00 * cl[a, 1] + h10 * cl[a, 4] + h01 * cl[a + 1, 1] + h11 * cl[a + 1, 4]
     turn = cl[a + 1, 2] - cl[a, 2]  # at most SAMPLE_M / the least radius: 0.2 rad
-    d = w * turn
-    d2 = d * d
-    c = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 / 720.0))
-    sn = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0 - d2 / 5040.0)))
+    c, sn = cos_sin(w * turn)
     tx = cl[a, 3] * c - cl[a, 4] * sn
     ty = cl[a, 4] * c + cl[a, 3] * sn
     return x, y, tx, ty, turn / SAMPLE_M
@@ -88,7 +159,8 @@ def seen_from(cl, lo, hi, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q, 
     fast) and ``dd_q`` across the road, seen by a radar ``mount_x`` ahead of and
     ``mount_y`` left of the front bumper's centre of a host at station ``x`` driving at
     ``v`` along the reference line; ``rx, ry, tx, ty`` the radar's frame on a curved
-    road (:func:`radar_frame`).
+    road (:func:`radar_frame`). Then the road at the point: its unit tangent and
+    curvature (1/m), for :func:`lane_offset`.
 
     On a straight road (no samples) this is exact and cheap: a point straight ahead is
     at range ``s_q - x`` and closes at ``v_q - v``. On a curve the point comes from the
@@ -97,37 +169,36 @@ def seen_from(cl, lo, hi, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q, 
         dx = s_q - x - mount_x
         dy = d_q - mount_y
         if dy == 0.0:  # straight ahead (a road of one line): the gap itself
-            return abs(dx), v_q - v, dx, dy
-        rng = math.hypot(dx, dy)
-        return rng, (v_q - v) * (dx / rng) + dd_q * (dy / rng), dx, dy
+            return abs(dx), v_q - v, dx, dy, 1.0, 0.0, 0.0
+        rng = math.sqrt(dx * dx + dy * dy)  # not hypot: no overflow here, half the time
+        return rng, (v_q - v) * (dx / rng) + dd_q * (dy / rng), dx, dy, 1.0, 0.0, 0.0
     qx, qy, qtx, qty, qk = centre_at(cl, lo, hi, s0, s_q)
     nx, ny = -qty, qtx
     px = qx + d_q * nx - rx
     py = qy + d_q * ny - ry
-    rng = math.hypot(px, py)
+    rng = math.sqrt(px * px + py * py)
     dx = px * tx + py * ty  # in the radar's frame
     dy = -px * ty + py * tx
     if rng == 0.0:
-        return 0.0, v_q - v, dx, dy
+        return 0.0, v_q - v, dx, dy, qtx, qty, qk
     along = v_q * (1.0 - qk * d_q)
     vx = along * qtx + dd_q * nx - v * tx
     vy = along * qty + dd_q * ny - v * ty
-    return rng, (px * vx + py * vy) / rng, dx, dy
+    return rng, (px * vx + py * vy) / rng, dx, dy, qtx, qty, qk
 
 
 @_inline
-def lane_offset(cl, lo, hi, s0, rx, ry, tx, ty, dx, dy, near):
+def lane_offset(tx, ty, qtx, qty, qk, d_q, ex, ey):
     """Lateral offset (m, left positive) from the reference line (the host's lane
-    centre) of the point ``dx`` ahead and ``dy`` left of the radar at ``rx, ry, tx, ty``
-    (:func:`radar_frame`): its foot on the line found by Newton's steps from station
-    ``near``, a station close to it (one step from the true point's station: a report's
-    noise moves the foot by centimetres, and one step is exact to their square)."""
-    px = rx + dx * tx - dy * ty
-    py = ry + dx * ty + dy * tx
-    qx, qy, qtx, qty, _ = centre_at(cl, lo, hi, s0, near)
-    s = near + (px - qx) * qtx + (py - qy) * qty
-    qx, qy, qtx, qty, _ = centre_at(cl, lo, hi, s0, s)
-    return -(px - qx) * qty + (py - qy) * qtx
+    centre) of a report ``ex`` ahead and ``ey`` left (in the frame of a radar pointing
+    along ``tx, ty``) of a point at offset ``d_q`` where the road's tangent is
+    ``qtx, qty`` and its curvature ``qk`` (:func:`seen_from`): the report's distance
+    from the road's osculating circle there (exact on arcs and straights; on a
+    clothoid wrong by the curvature's change over the report's error along the road,
+    micrometres for a noisy bearing)."""
+    wx = ex * tx - ey * ty  # the report's error in the plan
+    wy = ex * ty + ey * tx
+    return path_offset(wx * qtx + wy * qty, d_q - wx * qty + wy * qtx, qk)
 
 
 @_inline

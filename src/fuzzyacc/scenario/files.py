@@ -583,14 +583,10 @@ def parse_scenario(data, where, default_name: str, base: Path | None = None,
     grade_x, grade = _grade(spec.road)
     curvature_x, curvature = curvature_knots([c.curve() for c in road.curves])
     r = spec.radar
-    half = r.in_path_half_width_m
-    if half is None:
-        half = 0.5 * road.lane_width_m
     radar = Radar(r.range_m, r.range_noise_m, r.rate_noise_ms, r.dropout, r.latency_s,
                   math.radians(r.field_of_view_deg), math.radians(r.near_field_of_view_deg),
-                  r.near_range_m, math.radians(r.azimuth_noise_deg),
-                  r.mount_x_m, r.mount_y_m, half, r.keep_margin_m, r.lateral_filter_s,
-                  r.path)  # fmt: skip
+                  r.near_range_m, math.radians(r.azimuth_noise_deg), r.mount_x_m, r.mount_y_m,
+                  r.in_path_half_width_m, r.keep_margin_m, r.lateral_filter_s, r.path)  # fmt: skip
     bend = spec.host.curve_speed
     scenario = Scenario(
         spec.name or default_name,

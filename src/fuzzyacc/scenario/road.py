@@ -20,11 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-#: the spacing of the centreline samples (m): the cubic interpolation between them is
-#: exact to about ``SAMPLE_M**4 * kappa**3 / 384`` (1e-7 m at 125 m radius)
-SAMPLE_M = 2.0
-#: substeps per sample when integrating the heading (Simpson's rule)
-_SUB = 8
+from ._road import SAMPLE_M, plan_view
+
+__all__ = ["SAMPLE_M", "Curve", "Lanes", "centreline", "curvature_knots", "heading"]
 
 
 @dataclass(frozen=True)
@@ -92,19 +90,8 @@ def centreline(xs, ks) -> tuple[float, np.ndarray]:
         return 0.0, np.zeros((0, 5))
     s0 = xs[max(curved[0] - 1, 0)]
     s1 = xs[min(curved[-1] + 1, xs.size - 1)]
-    n = int(np.ceil((s1 - s0) / SAMPLE_M)) + 1
-    fine = s0 + np.arange((n - 1) * _SUB + 1) * (SAMPLE_M / _SUB)
-    th = heading(xs, ks, fine)
-    simpson = np.ones(_SUB + 1)  # 1 4 2 4 ... 4 1, times h / 3
-    simpson[1:-1] = np.where(np.arange(1, _SUB) % 2 == 1, 4.0, 2.0)
-    simpson *= SAMPLE_M / _SUB / 3.0
-    out = np.empty((n, 5))
-    out[:, 2] = th[::_SUB]
-    out[:, 3], out[:, 4] = np.cos(out[:, 2]), np.sin(out[:, 2])
-    for axis, f, start in ((0, np.cos(th), s0), (1, np.sin(th), 0.0)):
-        spans = np.lib.stride_tricks.sliding_window_view(f, _SUB + 1)[::_SUB] @ simpson
-        out[0, axis] = start
-        out[1:, axis] = start + np.cumsum(spans)
+    out = np.empty((int(np.ceil((s1 - s0) / SAMPLE_M)) + 1, 5))
+    plan_view(xs, ks, s0, out)
     return float(s0), out
 
 

@@ -168,6 +168,13 @@ class Scenario:
         return [lead, *self.others]
 
     @property
+    def in_path_half_width(self) -> float:
+        """The radar tracker's in-path half width (m): its own, or half the lane's."""
+        if self.radar.half_width is not None:
+            return self.radar.half_width
+        return 0.5 * (self.lanes or Lanes()).width
+
+    @property
     def n_vehicles(self) -> int:
         """How many :meth:`vehicles` there are (without making them)."""
         return 1 + len(self.others)

@@ -46,10 +46,17 @@ from ..scenario._kernels import (
     in_view,
     lead_state,
     linear_at,
-    normal,
+    normal_pair,
     sensed,
 )
-from ..scenario._road import lane_offset, lateral_at, path_offset, radar_frame, seen_from
+from ..scenario._road import (
+    cos_sin,
+    lane_offset,
+    lateral_at,
+    path_offset,
+    radar_frame,
+    seen_from,
+)
 from ..vehicle import _lower as L
 from ..vehicle import _plant as P
 
@@ -138,6 +145,7 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
         v = S[b, P.S_V]
         curved = geo.cv[b, T.CV_CURVED] > 0.0
         kappa = 0.0
+        ck = 0
         if curved:
             kappa, ck = linear_at(geo.curv_s, geo.curv_k, b, x, int(W[W_CURVE_KNOT, j]))
             W[W_CURVE_KNOT, j] = ck
@@ -154,6 +162,9 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
             rx, ry, tx, ty = x, my, 1.0, 0.0
             if chi > clo:  # a curved road: where the radar is, once for all vehicles
                 rx, ry, tx, ty = radar_frame(geo.cl, clo, chi, s0, x, mx, my)
+            azimuth_noise, path = Rd[b, RD_AZIMUTH_NOISE], Rd[b, RD_PATH]
+            paired = -1  # the pair of normal numbers drawn last, and its two numbers
+            n0 = n1 = 0.0
             for q in range(first[b], first[b + 1]):
                 k = q - vlo
                 dist, vl, knot[k] = lead_state(veh_t, veh_v, veh_d, q, t, knot[k])
@@ -174,27 +185,32 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
                     v_lead = vl
                     W[W_LEAD_ID, j] = q - first[b]
                 if overlaps and g <= 0.0:  # touching the bumper
-                    r, rr, dx, dy = 0.0, vl - v, 0.0, 0.0
+                    r, rr, dx, dy, qtx, qty, qk = 0.0, vl - v, 0.0, 0.0, 1.0, 0.0, 0.0
                 else:
-                    r, rr, dx, dy = seen_from(geo.cl, clo, chi, s0, x, v, mx, my, rx, ry, tx, ty,
-                                              station, d_q, vl, dd_q)  # fmt: skip
+                    r, rr, dx, dy, qtx, qty, qk = seen_from(
+                        geo.cl, clo, chi, s0, x, v, mx, my, rx, ry, tx, ty, station, d_q, vl, dd_q
+                    )
                 if not in_view(r, dx, dy, Rd, b):
                     track[1, k] = 0.0
                     continue
-                if Rd[b, RD_AZIMUTH_NOISE] > 0.0:  # the report's bearing is off by a turn
-                    seed = int(Rd[b, RD_SEED])
-                    turn = Rd[b, RD_AZIMUTH_NOISE] * normal(seed, i, 4 + q - first[b])
-                    c, s = math.cos(turn), math.sin(turn)
-                    dx, dy = c * dx - s * dy, s * dx + c * dy
+                mine = q - first[b]
+                ex = ey = 0.0
+                if azimuth_noise > 0.0:  # the report's bearing is off by a turn
+                    if mine // 2 != paired:  # two vehicles' turns from one pair
+                        paired = mine // 2
+                        n0, n1 = normal_pair(int(Rd[b, RD_SEED]), i, 4 + paired)
+                    c, sn = cos_sin(azimuth_noise * (n1 if mine % 2 else n0))
+                    ex, ey = (c - 1.0) * dx - sn * dy, sn * dx + (c - 1.0) * dy
                 if chi == clo:  # straight: the path is the lane ahead
-                    lateral = dy + my
-                elif Rd[b, RD_PATH] == PATH_LANE:
-                    lateral = lane_offset(geo.cl, clo, chi, s0, rx, ry, tx, ty, dx, dy, station)
+                    lateral = dy + ey + my
+                elif path == PATH_LANE:
+                    lateral = d_q  # where it is, unless its bearing is off
+                    if azimuth_noise > 0.0:
+                        lateral = lane_offset(tx, ty, qtx, qty, qk, d_q, ex, ey)
                 else:
-                    lateral = path_offset(dx + mx, dy + my, kappa)
+                    lateral = path_offset(dx + ex + mx, dy + ey + my, kappa)
                 track[0, k] = T.tracked(track[0, k], lateral, Rd[b, RD_FILTER], track[1, k] > 0.0)
                 track[1, k] = 1.0
-                mine = q - first[b]
                 if T.in_path(track[0, k], mine == held, Rd[b, RD_HALF_WIDTH], Rd[b, RD_KEEP]):
                     if r < rng:
                         rng = r
@@ -224,7 +240,7 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
         W[W_A, j] = S[b, P.S_A]
         W[W_TARGET, j] = target
         if curved:
-            W[W_SET_SPEED, j] = T.curve_speed(geo.cv, b, geo.curv_s, geo.curv_k, x, v, kappa)
+            W[W_SET_SPEED, j] = T.curve_speed(geo.cv, b, geo.curv_s, geo.curv_k, x, v, kappa, ck)
         else:
             W[W_SET_SPEED, j] = geo.cv[b, T.CV_SET_SPEED]
         if target < 0:

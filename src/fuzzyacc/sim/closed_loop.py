@@ -32,11 +32,12 @@ from ..control.settings import DEFAULT_PROFILE
 from ..errors import FuzzyaccError, SimulationError
 from ..scenario import _kernels as K
 from ..scenario.lead import Lead
-from ..scenario.road import Lanes, centreline
+from ..scenario.road import centreline
 from ..vehicle import DEFAULT_DT, Vehicle
 from ._loop import CHANNELS, N_CH, Geometry, closed_loop, loop_scratch
 
 PARALLEL_FROM = 64  # scenarios from which running on several threads pays
+CHUNK_ROWS = 64  # the most rows a chunk runs together (see run_compiled)
 
 
 @cache
@@ -93,8 +94,7 @@ def _radar(scenarios, control_dt: float):
         rd[b, K.RD_NEAR_RANGE], rd[b, K.RD_AZIMUTH_NOISE] = r.near_range, r.azimuth_noise
         rd[b, K.RD_PATH] = K.PATH_YAW_RATE if r.path == "yaw-rate" else K.PATH_LANE
         rd[b, K.RD_MOUNT_X], rd[b, K.RD_MOUNT_Y] = r.mount_x, r.mount_y
-        half = r.half_width if r.half_width is not None else 0.5 * (s.lanes or Lanes()).width
-        rd[b, K.RD_HALF_WIDTH], rd[b, K.RD_KEEP] = half, r.keep_margin
+        rd[b, K.RD_HALF_WIDTH], rd[b, K.RD_KEEP] = s.in_path_half_width, r.keep_margin
         rd[b, K.RD_FILTER] = control_dt / (r.filter_time + control_dt)
     return rd, int(rd[:, K.RD_LATENCY].max()) + 1
 
@@ -272,8 +272,15 @@ def run_compiled(bt: Batch):
     """Run ``bt`` with its controllers in the compiled loop from its cars' state;
     returns ``(t, rec)`` as :func:`run_arrays` does (``rec`` is ``bt.rec``)."""
     b = bt.rec.shape[0]
-    # a small batch in one chunk (one thread), a large one in chunks over all threads
-    nchunks = min(b, 8 * numba.get_num_threads()) if b >= PARALLEL_FROM else 1
+    # a small batch in one chunk (one thread), a large one in chunks over all threads,
+    # each of at most CHUNK_ROWS rows: a chunk runs its rows step by step, and what they
+    # read in a step (state, tracks, the road's samples near each car) then stays in the
+    # core's cache for the next one (measured on 10,000 scenarios with bends, four
+    # vehicles each: 28 % faster than in 16 chunks; on straight roads of one line within
+    # the machine's noise)
+    nchunks = 1
+    if b >= PARALLEL_FROM:
+        nchunks = min(b, max(8 * numba.get_num_threads(), -(-b // CHUNK_ROWS)))
     bounds = chunk_bounds(bt.ahead, nchunks, [lo for lo, _, _ in bt.groups[1:]])
     s, lead, car = bt.state, bt.lead, bt.car
     # the threads take the chunks one at a time rather than half each: on a shared

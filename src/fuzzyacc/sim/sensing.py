@@ -51,13 +51,19 @@ class Sensing:
                    *self._carry)  # fmt: skip
         return W[W_RNG], W[W_RATE], W[W_V], W[W_A]
 
+    @property
+    def set_speed(self) -> np.ndarray:
+        """The set speed (B,) m/s the road's bends allow at this step (the driver's on a
+        straight road), as the compiled loop gives its controller."""
+        return self.W[W_SET_SPEED]
+
     def limit_speed(self, controller) -> None:
         """Lower ``controller``'s set speed (its ``set_speed``, (B,) m/s) to what the
         road's bends allow, on the rows whose road has them, as the compiled loop does
         (a controller without one cruises at its own)."""
         curved = self.bt.geometry.cv[:, CV_CURVED] > 0.0
         if curved.any() and hasattr(controller, "set_speed"):
-            controller.set_speed[curved] = self.W[W_SET_SPEED][curved]
+            controller.set_speed[curved] = self.set_speed[curved]
 
     @property
     def truth(self) -> dict[str, np.ndarray]:
