@@ -3,6 +3,7 @@ outputs one run at a time."""
 
 from __future__ import annotations
 
+import errno
 import os
 import subprocess
 import sys
@@ -32,6 +33,15 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
             raise OSError("disk full")
     assert path.read_text() == "old"
     assert [p.name for p in tmp_path.iterdir()] == ["fig.png"]
+
+
+def test_a_full_disk_is_named_by_the_file_not_its_temporary(tmp_path):
+    path = tmp_path / "part.parquet"
+    with pytest.raises(OSError) as raised:
+        with atomic_path(path) as tmp:
+            raise OSError(errno.ENOSPC, "No space left on device", str(tmp))
+    assert raised.value.filename == str(path) and raised.value.errno == errno.ENOSPC
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_a_symlink_under_the_name_is_replaced_not_written_through(tmp_path):

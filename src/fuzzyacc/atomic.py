@@ -40,6 +40,12 @@ def atomic_path(path) -> Iterator[Path]:
     try:
         yield tmp
         os.replace(tmp, path)
+    except OSError as err:  # a full disk, a file-size limit: say which file
+        tmp.unlink(missing_ok=True)
+        if err.errno is None or err.filename not in (None, tmp, str(tmp)):
+            raise
+        # a writer's error names no file (pyarrow's) or names the temporary
+        raise OSError(err.errno, os.strerror(err.errno), str(path)) from err
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise

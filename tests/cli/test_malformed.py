@@ -4,11 +4,14 @@ nothing written, in bounded time. Each entry of CASES is a mechanism: numbers th
 not finite or not numbers, keys given twice, YAML that expands without bound or nests
 without end, sizes without bound, paths out of the file's folder, speeds no vehicle
 has, names that repeat in a run; GENERATED puts every kind of bad value in field after
-field of scenario, settings and vehicle files (167 files in all)."""
+field of scenario, settings and vehicle files (167 files in all). The whole corpus, run
+in one process, stays under 500 MB of resident memory."""
 
 from __future__ import annotations
 
 import copy
+import subprocess
+import sys
 import time
 from importlib import resources
 from pathlib import Path
@@ -270,3 +273,42 @@ def test_a_bad_value_in_any_field_gets_one_line_naming_it(tmp_path, capsys, name
 
 def test_the_corpus_holds_over_a_hundred_files():
     assert len(CASES) + len(GENERATED) >= 100
+
+
+#: run in a process of its own: every file of the corpus answered in turn, then the
+#: process's peak resident memory (MB) after imports and at the end, and how many files
+#: were answered with status 2
+_CORPUS_RUN = """
+import contextlib, importlib.util, io, resource, sys
+from pathlib import Path
+spec = importlib.util.spec_from_file_location("corpus", sys.argv[1])
+corpus = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(corpus)
+def peak():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+base, answered = peak(), 0
+for n, (name, text, command, _) in enumerate(corpus.CASES + corpus.GENERATED):
+    folder = Path(sys.argv[2]) / str(n)
+    folder.mkdir()
+    (folder / name).write_text(text)
+    quiet = io.StringIO()
+    with contextlib.redirect_stderr(quiet), contextlib.redirect_stdout(quiet):
+        try:
+            code = corpus.main(command.format(f=folder / name, d=folder).split())
+        except SystemExit as stop:
+            code = stop.code
+    answered += code == 2
+print(base, peak(), answered)
+"""
+
+
+def test_the_whole_corpus_answers_in_under_500_mb(tmp_path):
+    """Peak resident memory (kernel's count, the interpreter and every library included)
+    of one process answering every file in turn: under 500 MB, so no file's answer took
+    more (the unbounded expansions and sizes are refused before they allocate)."""
+    proc = subprocess.run([sys.executable, "-c", _CORPUS_RUN, __file__, str(tmp_path)],
+                          capture_output=True, text=True, timeout=900)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    base, peak, answered = proc.stdout.split()
+    assert int(answered) == len(CASES) + len(GENERATED)
+    assert float(peak) < 500.0, (base, peak)

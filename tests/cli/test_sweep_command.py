@@ -1,16 +1,19 @@
 """`fuzzyacc sweep`: Parquet results, the failure summary and the worst cases as files
 that run again; a sweep killed or interrupted mid-run resumes to the same results; a
 two-worker Dask cluster gives the same results as this process, and one that loses its
-scheduler or its workers says so in one line."""
+scheduler or its workers says so in one line; a disk that refuses a part leaves no
+temporary behind and the sweep resumes."""
 
 from __future__ import annotations
 
 import os
+import resource
 import signal
 import socket
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 
 import pandas as pd
 import pytest
@@ -78,6 +81,42 @@ def test_killed_mid_run_it_resumes_to_the_same_results(tmp_path):
     assert 3 <= done < 20 and not out.exists()  # stopped mid-run, no half-written result
     assert main(["sweep", str(path), "--out", str(out), "--resume"]) == 0
     pd.testing.assert_frame_equal(pd.read_parquet(out), whole)
+
+
+@contextmanager
+def _files_at_most(size: int):
+    """Writes past ``size`` bytes refused with EFBIG, as a full disk refuses them with
+    ENOSPC (the kernel's per-process file-size limit; its signal ignored, so the write
+    fails instead of killing the process)."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_FSIZE)
+    handler = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (size, hard))
+    try:
+        yield
+    finally:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (soft, hard))
+        signal.signal(signal.SIGXFSZ, handler)
+
+
+def test_a_part_the_disk_refuses_is_one_line_no_temporary_and_it_resumes(tmp_path, capsys):
+    path = _sweep_file(tmp_path, n=8, batch=4)
+    whole = tmp_path / "whole.parquet"
+    assert main(["sweep", str(path), "--out", str(whole)]) == 0  # kernels built beforehand
+    part = whole.with_name("whole.parquet.parts") / "part-000000.parquet"
+    assert part.stat().st_size > 4096  # so a 4 kB limit refuses it, not the manifest
+    capsys.readouterr()
+    out = tmp_path / "full.parquet"
+    parts = tmp_path / "full.parquet.parts"
+    with _files_at_most(4096):
+        code = main(["sweep", str(path), "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.count("\n") == 1 and "Traceback" not in err, err
+    assert f"{parts / 'part-000000.parquet'}: File too large" in err, err
+    left = sorted(p.name for p in tmp_path.rglob("*") if ".tmp" in p.name)
+    assert left == [] and not out.exists()
+    assert main(["sweep", str(path), "--out", str(out), "--resume"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(out), pd.read_parquet(whole))
 
 
 def test_interrupted_it_says_so_in_one_line_and_a_second_sweep_is_refused(tmp_path, interruptible):

@@ -174,6 +174,31 @@ def test_controller_fmu_override_and_set_speed(fmus):
     assert got["braking"]["a_des"] < got["released"]["a_des"] < 0
 
 
+def test_controller_fmus_takeover_request_counts_the_road(fmus):
+    """The request is the rule runs are scored by: closing at 8 m/s on a target 40 m
+    ahead needs about 0.8 m/s², which a dry road gives (no request) and ice (a tenth of
+    the tyres' friction: about 0.4 m/s²) or a steep downhill on snow does not; the
+    ACC's authority alone (3.5 m/s²) would give no request on any of them."""
+    got = _python("""
+        import json
+        from fuzzyacc.fmi import FmuPlantSpec, PlantFMU
+        from fuzzyacc.fmi.cosim import _ACC_INPUTS, _ACC_OUTPUTS, _same
+        outputs = _same(_ACC_OUTPUTS + ("takeover_request",))
+        spec = FmuPlantSpec("acc.fmu", _same(_ACC_INPUTS), outputs)
+        out = {}
+        with PlantFMU(spec) as acc:  # one instance a process: the road changes under it
+            for road, grade, adhesion in (("dry", 0.0, 1.0), ("ice", 0.0, 0.05),
+                                          ("snow-downhill", -0.12, 0.2)):
+                for _ in range(3):
+                    o = acc.step(0.02, radar_range=[40.0], range_rate=[-8.0], speed=[25.0],
+                                 acceleration=[0.0], set_speed=[30.0], grade=[grade],
+                                 adhesion=[adhesion])
+                out[road] = float(o["takeover_request"][0])
+        print(json.dumps(out))
+    """, fmus)  # fmt: skip
+    assert got == {"dry": 0.0, "ice": 1.0, "snow-downhill": 1.0}
+
+
 @pytest.fixture(scope="module")
 def lag_fmu(tmp_path_factory):
     out = tmp_path_factory.mktemp("lag")

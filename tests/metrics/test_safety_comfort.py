@@ -14,6 +14,7 @@ from fuzzyacc.metrics.safety import (
     required_deceleration,
     safety_metrics,
     spells,
+    takeover_needed,
 )
 from fuzzyacc.metrics.tracking import rms_errors
 
@@ -135,3 +136,18 @@ def test_overlap_after_contact_in_closed_form():
     # a lead pulling away at 2 m/s² from 15 m/s while the host holds 20 m/s: 2.5 s, 6.25 m
     assert overlap_after(20.0, 0.0, 15.0, 2.0) == pytest.approx(6.25)
     assert overlap_after(20.0, 0.0, 0.0, 0.0) == np.inf  # never braking
+
+
+def test_one_moment_asks_for_takeover_where_the_ramped_need_exceeds_what_it_has():
+    """Closing at 8 m/s on a vehicle 40 m ahead, the command at 0, at 25 m/s (ISO's jerk
+    limit 2.5 m/s³ there): ramping to ``avail`` loses ``avail / 5`` s at the closing
+    speed, so the need is ``64 / (2 (40 - 8 avail / 5))``; behind a lead braking at
+    2 m/s² the stop behind where it stops needs more."""
+    for avail in (0.5, 0.8, 0.85, 0.9, 3.5):
+        need = 64.0 / (2.0 * (40.0 - 8.0 * avail / 5.0))
+        assert takeover_needed(25.0, 17.0, 40.0, 0.0, 0.0, avail) == (need > avail)
+    gap = 40.0 - 8.0 * 1.5 / 5.0
+    stop = 25.0**2 / (2.0 * (gap + 17.0**2 / 4.0))  # 2.78 m/s²
+    assert not takeover_needed(25.0, 17.0, 40.0, 0.0, 0.0, 1.5)
+    assert takeover_needed(25.0, 17.0, 40.0, 2.0, 0.0, 1.5) == (stop > 1.5)
+    assert takeover_needed(25.0, 17.0, 0.0, 0.0, 0.0, 3.5)  # at contact: always

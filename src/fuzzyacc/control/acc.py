@@ -112,6 +112,12 @@ class ACC:
         """Safe distance of the last step (m)."""
         return self.A[:, K.A_DSAFE]
 
+    @property
+    def lead_acceleration(self) -> np.ndarray:
+        """The target's acceleration as the ACC estimates it from the range rate and its
+        own speed (m/s², filtered; from 0 again when a target is gained)."""
+        return self.A[:, K.A_LEAD_ACC]
+
     def step(self, radar_range, range_rate, speed, acceleration) -> np.ndarray:
         """Desired acceleration (m/s²) from the radar (m, m/s; range -1: no target) and
         the host's speed (m/s) and acceleration (m/s²)."""

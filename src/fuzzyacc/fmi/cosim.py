@@ -24,7 +24,7 @@ from ..vehicle.fmu import FmuPlantSpec, PlantFMU
 _CAR_INPUTS = ("a_des", "throttle", "brake_pressure", "grade", "adhesion")
 _CAR_OUTPUTS = ("speed", "acceleration", "position", "gear", "engine_speed", "converter_locked")
 _ACC_INPUTS = ("radar_range", "range_rate", "speed", "acceleration", "set_speed", "time_gap",
-               "gear", "engine_speed", "converter_locked")  # fmt: skip
+               "grade", "adhesion", "gear", "engine_speed", "converter_locked")  # fmt: skip
 _ACC_OUTPUTS = ("a_des", "throttle", "brake_pressure", "d_safe", "mode")
 
 
@@ -75,8 +75,9 @@ def cosimulate(scenario, controller_fmu, plant_fmu, step: float = 0.02, settings
                              out.get("engine_speed"), out.get("gear"),
                              out.get("converter_locked"))  # fmt: skip
             rng, rate, v, a = sensing.step(i)
+            road = {"grade": scenario.grade_at(out["position"]), "adhesion": [scenario.adhesion]}
             cmd = acc.step(step, radar_range=rng, range_rate=rate, speed=v, acceleration=a,
-                           set_speed=sensing.set_speed[:1], time_gap=[gap],
+                           set_speed=sensing.set_speed[:1], time_gap=[gap], **road,
                            gear=out.get("gear", [1]), engine_speed=out.get("engine_speed", [0]),
                            converter_locked=out.get("converter_locked", [0]))  # fmt: skip
             mode = cmd["mode"]
@@ -88,7 +89,5 @@ def cosimulate(scenario, controller_fmu, plant_fmu, step: float = 0.02, settings
             record_command(bt.rec, i, 1, sensing, {
                 "a_des": cmd["a_des"], "d_safe": cmd["d_safe"], "following": mode == 1,
                 "holding": mode == 2}, out["position"], out.get("gear", 0.0), pedals)  # fmt: skip
-            x = out["position"]
-            out = plant.step(step, a_des=cmd["a_des"], grade=scenario.grade_at(x),
-                             adhesion=[scenario.adhesion], **pedals)  # fmt: skip
+            out = plant.step(step, a_des=cmd["a_des"], **road, **pedals)
     return run_frame(scenario, bt.t(), bt.rec[0])

@@ -29,6 +29,7 @@ from pythonfmu.default_experiment import DefaultExperiment
 from ..control.acc import ACC
 from ..control.settings import settings_from_mapping
 from ..files import read_text
+from ..metrics.safety import available_deceleration, takeover_needed
 from ..validate import load_yaml
 from ..vehicle import Vehicle, load_vehicle
 
@@ -139,6 +140,8 @@ class ControllerSlave(_Described):
             self._add(name, i, text, unit, value=start)
         self._add("driver_override", i, "the driver overrides: outputs zero, ACC re-engages "
                   "on release", value=False)  # fmt: skip
+        self._add("grade", i, "road grade under the car, rise over run", value=0.0)
+        self._add("adhesion", i, "factor on the tyres' friction coefficient", value=1.0)
         self._add("gear", i, "the car's gear (lower controller)", value=1)
         self._add("engine_speed", i, "the engine's speed (lower controller)", "rpm", value=800.0)
         self._add("converter_locked", i, "lock-up clutch closed (lower controller)", value=False)
@@ -148,8 +151,8 @@ class ControllerSlave(_Described):
                   value=0.0)  # fmt: skip
         self._add("d_safe", o, "safe distance", "m", value=0.0)
         self._add("mode", o, "0 cruise (CC), 1 following (FC), 2 standstill hold", value=0)
-        self._add("takeover_request", o, "the deceleration needed exceeds the ACC's authority",
-                  value=False)  # fmt: skip
+        self._add("takeover_request", o, "the deceleration needed, once the command has "
+                  "ramped, exceeds what the ACC and the road give", value=False)  # fmt: skip
         self.default_experiment = DefaultExperiment(start_time=0.0, step_size=cfg["control_step"])
         self._acc = None
 
@@ -158,8 +161,10 @@ class ControllerSlave(_Described):
         self._engage()
         self._next_upper = 0.0  # s: when the ACC runs next (short communication steps)
         self._car = self._state = None
+        params = load_vehicle(self._resource(self.config["vehicle"]))
+        self._road = params.road  # the tyres' friction and gravity, for the request
         if self.lower_controller:
-            self._car = Vehicle(load_vehicle(self._resource(self.config["vehicle"])))
+            self._car = Vehicle(params)
             self._state = self._car.initial_state(1)
 
     def _engage(self) -> None:
@@ -201,9 +206,17 @@ class ControllerSlave(_Described):
                                     self.acceleration)[0])  # fmt: skip
         self.d_safe = float(acc.d_safe[0])
         self.mode = MODE_HOLD if acc.holding[0] else MODE_FC if acc.following[0] else MODE_CC
-        closing = max(-self.range_rate, 0.0)
-        needed = closing**2 / (2 * self.radar_range) if self.radar_range > 0 else 0.0
-        self.takeover_request = bool(self.radar_range >= 0 and needed > -self._a_min)
+        self.takeover_request = self.radar_range >= 0 and self._takeover(acc)
+
+    def _takeover(self, acc) -> bool:
+        """The request by the rule the runs are scored by (:mod:`..metrics.safety`), on
+        the target's estimated braking, the grade and the adhesion given."""
+        available = available_deceleration(0.0, lambda x: self.grade, -self._a_min,
+                                           self._road.adhesion * self.adhesion,
+                                           self._road.gravity)  # fmt: skip
+        braking = -float(acc.lead_acceleration[0])
+        return takeover_needed(self.speed, self.speed + self.range_rate, self.radar_range,
+                               braking, self.a_des, float(available))  # fmt: skip
 
     def _lower(self, dt: float) -> None:
         """The pedals for ``a_des`` over the next ``dt`` s (the driver's when overriding)."""
@@ -212,7 +225,7 @@ class ControllerSlave(_Described):
         elif self._car is not None:
             self._state.observe(self.speed, self.acceleration, engine_rpm=self.engine_speed,
                                 gear=self.gear, locked=self.converter_locked)  # fmt: skip
-            th, pb = self._car.command(self._state, self.a_des, dt)
+            th, pb = self._car.command(self._state, self.a_des, dt, self.grade, self.adhesion)
             self.throttle, self.brake_pressure = float(th[0]), float(pb[0])
 
 

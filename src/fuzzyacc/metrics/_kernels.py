@@ -176,10 +176,20 @@ def _need(t, v, a_des, gap, vl, lead_id, n, avail, C, need, late):
             braking = max(_nan_to_num(-window_rate(t, vl, i, start, ends[i], half)), 0.0)
         need[i] = _deceleration(v[i], vl[i], gap[i], braking)
         jerk = jerk_step(v[i], 1.0, C[C_JLO], C[C_JHI], C[C_VLO], C[C_VHI])
-        lost = 0.0  # s: braking at ``avail`` from now would gain as much as the ramp
-        if math.isfinite(avail[i]) and math.isfinite(jerk) and jerk > 0.0:
-            lost = max(_nan_to_num(a_des[i]) + avail[i], 0.0) / (2.0 * jerk)
-        late[i] = _deceleration(v[i], vl[i], gap[i] - (v[i] - vl[i]) * lost, braking)
+        late[i] = late_need(v[i], vl[i], gap[i], braking, a_des[i], avail[i], jerk)
+
+
+@_inline
+def late_need(v, vl, gap, braking, a_des, avail, jerk):
+    """The required deceleration (m/s²) of a host at ``v`` (m/s) ``gap`` m behind a
+    vehicle at ``vl`` braking at ``braking`` (m/s², >= 0) once its command has ramped
+    from ``a_des`` to the deceleration ``avail`` at ``jerk`` (m/s³): braking at
+    ``avail`` from now would gain as much as the ramp loses, so it is the need of the
+    gap after the closing speed has run for half the ramp's time."""
+    lost = 0.0  # s
+    if math.isfinite(avail) and math.isfinite(jerk) and jerk > 0.0:
+        lost = max(_nan_to_num(a_des) + avail, 0.0) / (2.0 * jerk)
+    return _deceleration(v, vl, gap - (v - vl) * lost, braking)
 
 
 @_inline

@@ -25,13 +25,16 @@ deceleration the situation requires, and takeover requests.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
+from . import _kernels as K
 from . import batch as B
 from .batch import SHORT_TIME_GAP
 
 __all__ = ["SHORT_TIME_GAP", "available_deceleration", "deceleration_of", "overlap_after",
-           "required_deceleration", "safety_metrics", "spells"]  # fmt: skip
+           "required_deceleration", "safety_metrics", "spells", "takeover_needed"]  # fmt: skip
 
 
 def overlap_after(v_host: float, a_host: float, v_lead: float, a_lead: float) -> float:
@@ -89,6 +92,22 @@ def deceleration_of(scenario, position, authority: float, car=None) -> np.ndarra
                                   road.adhesion * scenario.adhesion, road.gravity)  # fmt: skip
 
 
+def takeover_needed(speed: float, lead_speed: float, gap: float, lead_braking: float,
+                    a_des: float, available: float) -> bool:  # fmt: skip
+    """Whether one moment asks the driver to take over, by the rule above: a host at
+    ``speed`` (m/s) ``gap`` m behind a vehicle at ``lead_speed`` braking at
+    ``lead_braking`` (m/s², >= 0), commanding ``a_des`` (m/s²), needs more than the
+    deceleration it has (``available``, m/s², :func:`available_deceleration`) once its
+    command has ramped there at ISO 15622's jerk limit. For a controller that raises the
+    request itself (the ACC FMU); runs are scored by :func:`safety_metrics`."""
+    iso = _iso()
+    jerk = K.jerk_step(speed, 1.0, iso.jerk_low_speed, iso.jerk_high_speed, iso.speed_low,
+                       iso.speed_high)  # fmt: skip
+    late = K.late_need(speed, lead_speed, gap, max(lead_braking, 0.0), a_des, available, jerk)
+    return bool(late > available)
+
+
+@functools.cache
 def _iso():
     from ..control.saturation import load_profiles
 
