@@ -73,6 +73,23 @@ def test_a_near_plan_does_not_hide_an_approach_from_afar():
     assert K.approach_plan(R, G, 0, rng, v, lead, lead_acc, True) == pytest.approx(near)
 
 
+def test_behind_a_braking_lead_the_speed_plan_needs_at_most_its_braking_and_a_margin():
+    """Just past the time gap behind a lead braking gently, the lead-speed plan's end
+    (the time gap at the lead's speed) recedes faster than the host closes, and its
+    room comes back from zero, where u² / (2 room) has no bound: that was the jolt that
+    ended two gentle stops at 2.6-2.7 m/s³. Behind a braking lead the plan needs at
+    most the lead's braking plus ``approach.braking_margin``; behind a lead holding its
+    speed the plan is what it was."""
+    R, G = _planner(1.0)
+    v, lead, room = 20.0, 19.0, 0.05
+    rng = R[0, K.R_D0] + G[K.G_PLAN_MARGIN] + R[0, K.R_H] * lead + room
+    free = K.planned_decel(v, lead, room, G[K.G_PLAN_VSOFT], G[K.G_PLAN_ASOFT])
+    assert free == pytest.approx(1.0 / (2 * room))  # 10 m/s²
+    braking = K.approach_plan(R, G, 0, rng, v, lead, -0.7, True)
+    assert braking == pytest.approx(0.7 + G[K.G_PLAN_BRAKE_MARGIN])
+    assert K.approach_plan(R, G, 0, rng, v, lead, 0.0, True) == pytest.approx(free)
+
+
 @pytest.fixture(scope="module")
 def gentle():
     return family_table(FAMILIES / "gentle-stops.yaml")
@@ -87,6 +104,7 @@ def test_gentle_stops_brake_no_harder_than_the_lead_and_stop_behind_it(gentle):
     assert len(gentle) >= 20 and not gentle.collision.any()
     assert (gentle.peak_decel_2s <= gentle.lead_peak_decel_2s + 0.5).all(), gentle.peak_decel_2s
     assert (gentle.low_speed_decel <= 2.0).all(), gentle.low_speed_decel
+    assert (gentle.low_speed_jerk <= 2.5).all(), gentle.low_speed_jerk
     # stopped 2-5 m behind the lead: the standstill gap (3 m) plus the plan's margin
     assert gentle.stopped_gap_m.between(2.0, 5.0).all(), gentle.stopped_gap_m
 

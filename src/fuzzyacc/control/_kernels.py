@@ -111,8 +111,9 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
     G_FC_EHI,
     G_FLOOR_LEAD,
     G_FLOOR_HORIZON,
+    G_PLAN_BRAKE_MARGIN,
     G_N,
-) = range(39)
+) = range(40)
 
 # per controller (row 0: CC, row 1: FC): input scales, base gains, output scales, gain
 # limits, command limits, integral band, derivative filter factor, the two inputs'
@@ -310,9 +311,13 @@ def approach_plan(R, G, b, rng, v, lead_speed, lead_acc, planning):
     room = rng - end - R[b, R_H] * lead_v
     # inside that gap already: following, the PID's part, not an approach
     need = 0.0
+    brake = -lead_acc
     if room > 0.0 and room >= least:
         need = planned_decel(v, lead_v, room, G[G_PLAN_VSOFT], G[G_PLAN_ASOFT])
-    brake = -lead_acc
+        if brake > G[G_PLAN_LEAD]:  # the lead's speed is not held: as its braking brings
+            # the plan's end back past the host, u² / (2 room) grows without bound; the
+            # lead's own braking and a margin keep the host from closing faster
+            need = min(need, brake + G[G_PLAN_BRAKE_MARGIN])
     if brake > G[G_PLAN_LEAD] and lead_v <= brake * G[G_PLAN_HORIZON]:
         stop_room = rng - end + lead_v * lead_v / (2.0 * brake)
         if stop_room >= least:

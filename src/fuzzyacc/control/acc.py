@@ -202,6 +202,7 @@ def _settings_vector(s, dt: float, profile, scheduled: bool) -> np.ndarray:
     g[K.G_PLAN_ROOM], g[K.G_PLAN_LEAD] = plan.min_room, plan.lead_braking
     g[K.G_PLAN_VSOFT], g[K.G_PLAN_ASOFT] = plan.soft_speed, plan.soft_decel
     g[K.G_PLAN_JERK], g[K.G_PLAN_HORIZON] = plan.jerk, plan.stop_horizon
+    g[K.G_PLAN_BRAKE_MARGIN] = plan.braking_margin
     g[K.G_FC_RANGE] = 1.0 if s.following.derivative_on == "range" else 0.0
     g[K.G_FC_ELO], g[K.G_FC_EHI] = s.following.error_limits
     profile.settings(g)

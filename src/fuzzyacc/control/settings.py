@@ -114,6 +114,7 @@ class Approach(_Strict):
     min_room: NonNegative  # m: it takes over only with this much room to its end
     lead_braking: NonNegative  # m/s²: a lead braking harder is planned for as stopping
     stop_horizon: Positive  # s: ... once it would stop within this
+    braking_margin: NonNegative  # m/s²: behind one, its speed plan needs its braking + this
     soft_speed: NonNegative  # m/s: a stop's part below this speed ...
     soft_decel: Positive  # m/s²: ... is left for this deceleration at most
     jerk: Positive  # m/s³: its command moves at most this fast

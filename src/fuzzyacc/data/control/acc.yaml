@@ -128,6 +128,7 @@ approach:
   min_room: 10.0         # m: from this far from its end only (not in steady following)
   lead_braking: 0.5      # m/s^2: a lead braking harder is planned for as stopping ...
   stop_horizon: 10.0     # s: ... once it would stop within this at its braking
+  braking_margin: 0.5    # m/s^2: behind such a lead, its speed plan needs at most its braking plus this
   soft_speed: 4.17       # m/s (15 km/h): below it a stop ends at soft_decel at most
   soft_decel: 0.8        # m/s^2: easing off linearly in speed to this at the end
   jerk: 2.5              # m/s^3: the plan's command moves at most this fast
