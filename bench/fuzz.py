@@ -65,7 +65,7 @@ def _chunk(sweep, indices, authority, iso) -> dict:
     scenarios = [sweep.scenario(i) for i in indices]
     t, rec = run_arrays(scenarios, profile="iso15622")
     n = [np.count_nonzero(t < s.duration - 1e-9) for s in scenarios]
-    vset = [s.set_speed for s in scenarios]
+    vset = rec[:, :, CHANNELS.index("set_speed")]  # the set speed each run aimed at
     finite = np.array([np.isfinite(rec[k, : n[k]][:, HOST]).all() for k in range(len(n))])
     position = rec[:, :, CHANNELS.index("position")]
     has = np.stack([deceleration_of(s, x, authority) for s, x in zip(scenarios, position,

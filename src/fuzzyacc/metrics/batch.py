@@ -39,8 +39,10 @@ def figures(t, record, cols, n, set_speed, decel_limit, iso, min_time_gap: float
     figure is undefined, 1.0/0.0 for yes/no), and the required deceleration of every
     sample (B, N). ``record`` (B, N, channels) holds the channels at ``cols``: speed
     (m/s), commanded acceleration (m/s²), gap (m, NaN: none), safe distance (m), lead
-    speed (m/s), lead id. ``set_speed`` (B,) m/s; ``decel_limit`` (B,) m/s², what the
-    ACC may command (a takeover request beyond it); ``iso`` the ISO 15622 saturation
+    speed (m/s), lead id. ``set_speed`` m/s, the speed the run aims at when cruising,
+    one per row (B,) or per sample (B, N) (the record's ``set_speed``: on a road with
+    bends, what they allow); ``decel_limit`` m/s², what the ACC may command (a takeover
+    request beyond it), (B,) or (B, N); ``iso`` the ISO 15622 saturation
     profile; ``short_gap_after_grace_s`` counts the time under ``min_time_gap`` but
     within ``grace`` s of a vehicle moving in ahead (not the run's first)."""
     t = np.ascontiguousarray(np.asarray(t, dtype=np.float64))
@@ -58,13 +60,17 @@ def figures(t, record, cols, n, set_speed, decel_limit, iso, min_time_gap: float
     need = np.zeros(X.shape[:2])
     request = np.zeros(X.shape[:2])
     row = np.broadcast_to
-    limit = np.asarray(decel_limit, dtype=float)
-    avail = row(limit[:, None] if limit.ndim == 1 else limit, X.shape[:2])
+    avail, vset = (_per_sample(x, X.shape[:2]) for x in (decel_limit, set_speed))
     K.figures_batch(t, X, np.asarray(cols, dtype=np.int64),
                     np.ascontiguousarray(row(n, b), np.int64),
-                    np.ascontiguousarray(row(set_speed, b), float),
-                    np.ascontiguousarray(avail, float), C, out, need, request)  # fmt: skip
+                    vset, avail, C, out, need, request)  # fmt: skip
     return {name: out[:, k] for k, name in enumerate(FIGURES)}, need, request
+
+
+def _per_sample(x, shape) -> np.ndarray:
+    """``x``, one value per row (B,) or per sample (B, N), as (B, N)."""
+    x = np.asarray(x, dtype=float)
+    return np.ascontiguousarray(np.broadcast_to(x[:, None] if x.ndim == 1 else x, shape))
 
 
 def smoothed(t, x, n, window: float) -> np.ndarray:
@@ -90,10 +96,12 @@ def time_gap(speed, gap) -> np.ndarray:
 def of_frame(frame, set_speed: float = np.nan, decel_limit=np.inf,
              iso=None) -> tuple[dict, np.ndarray, np.ndarray]:  # fmt: skip
     """:func:`figures` of one run's rows (columns of :func:`fuzzyacc.sim.simulate`) as
-    scalars, its required deceleration and takeover request (N,); ``decel_limit`` m/s²,
-    one or per sample (N,); ``iso`` by default the shipped ISO 15622 profile (what a
-    figure needs but is not given leaves only the figures that depend on it
-    undefined)."""
+    scalars, its required deceleration and takeover request (N,); ``set_speed`` m/s for
+    a frame without its own ``set_speed`` column (a recorded car's: a simulated run's
+    column is the set speed it aimed at, the bends' where they allow less than the
+    driver's); ``decel_limit`` m/s², one or per sample (N,); ``iso`` by default the
+    shipped ISO 15622 profile (what a figure needs but is not given leaves only the
+    figures that depend on it undefined)."""
     if iso is None:
         from ..control.saturation import load_profiles
 
@@ -101,7 +109,10 @@ def of_frame(frame, set_speed: float = np.nan, decel_limit=np.inf,
     # a frame of the figures that need no time (the RMS errors) may come without it
     t = frame["t"].to_numpy(dtype=float) if "t" in frame else np.arange(len(frame), dtype=float)
     record = of_columns({c: frame[c] for c in CHANNELS if c in frame}, t.size)
-    got, need, request = figures(t, record, range(len(CHANNELS)), [t.size], [set_speed],
+    if "set_speed" in frame:
+        set_speed = frame["set_speed"].to_numpy(dtype=float)
+    got, need, request = figures(t, record, range(len(CHANNELS)), [t.size],
+                                 np.atleast_1d(set_speed)[None, :],
                                  np.atleast_1d(decel_limit)[None, :], iso)  # fmt: skip
     return {k: x[0] for k, x in got.items()}, need[0], request[0]
 

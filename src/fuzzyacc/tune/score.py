@@ -38,14 +38,16 @@ def score(t, rec, n, scenarios, decel_limit, iso, constraints, cols=None, positi
     ``cols`` is given: with it the deceleration the ACC has is the road's where less
     (:func:`fuzzyacc.metrics.safety.deceleration_of`), as the suite scores it."""
     vset = np.array([s.set_speed for s in scenarios], dtype=float)
+    aimed = vset  # the speed each run aims at when cruising: the bends' where less
     c = constraints
     if cols is None:
         cols, position = [_CH[k] for k in B.CHANNELS], rec[:, :, _CH["position"]]
+        aimed = rec[:, :, _CH["set_speed"]]
     has = np.broadcast_to(np.asarray(decel_limit, dtype=float)[:, None], rec.shape[:2])
     if position is not None:
         has = np.stack([deceleration_of(s, x, a) for s, x, a in
                         zip(scenarios, position, has[:, 0], strict=True)])  # fmt: skip
-    f = B.figures(t, rec, cols, n, vset, has, iso, c.min_time_gap_s, c.cut_in_grace_s)[0]
+    f = B.figures(t, rec, cols, n, aimed, has, iso, c.min_time_gap_s, c.cut_in_grace_s)[0]
     f["iso_ok"] = f["iso_decel_ok"] * f["iso_accel_ok"] * f["iso_jerk_ok"]
     out = {
         "itae_spacing": f["itae_spacing"],
