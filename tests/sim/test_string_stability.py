@@ -49,9 +49,10 @@ def test_behind_brake_pulses_every_l2_ratio_is_at_most_1():
 
 def test_a_pulse_to_near_standstill_is_amplified_by_the_stop_plan():
     """At 10 m/s a 3 m/s² pulse (to 5.5 m/s: the lead would stop in 3.3 s) sets the
-    approach planner's stop plan going for the first cars, which then follow the pulse
-    more closely than the PID would: the second car's error exceeds the first's. With
-    the stop plans' horizons below the lead's 3.3 s the same cars damp it."""
+    approach planner's stop plan going for the first cars, which then brake harder
+    than their time gap needs (the car ahead does not stop): their gaps open past the
+    policy, and the second car's error exceeds the first's. With the stop plans'
+    horizons below the lead's 3.3 s the same cars damp it."""
     head = _brake_pulse(10.0, 3.0, 1.5)
     assert max(_worst_ratios([head]).values()) > 1.0
     short = {"floor_stop_horizon": 2.0, "approach": {"stop_horizon": 2.0}}
