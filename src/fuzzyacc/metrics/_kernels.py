@@ -193,6 +193,12 @@ def late_need(v, vl, gap, braking, a_des, avail, jerk):
 
 
 @_inline
+def _at(x, i):
+    """Sample ``i`` of ``x``: one value for the whole run (length 1) or one a sample."""
+    return x[i] if x.shape[0] > 1 else x[0]
+
+
+@_inline
 def _until_contact(gap, n):
     """How many of a run's ``n`` samples it has: up to and including its contact with
     the vehicle ahead, where it ends (the simulation holds the record from then on)."""
@@ -242,7 +248,7 @@ def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, avail, C, out, need, re
             peak = vi
         if vi < min_v:
             min_v, slowest = vi, i
-        near = abs((vi - vset[i]) / KMH) <= C[C_BAND_KMH]
+        near = abs((vi - _at(vset, i)) / KMH) <= C[C_BAND_KMH]
         if near and math.isnan(to_target):
             to_target = t[i]
         a_max = max(a_max, a[i])
@@ -278,10 +284,10 @@ def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, avail, C, out, need, re
                 if tg < C[C_MIN_GAP] and not moved_in:
                     short_after += 1
         else:
-            e = (vi - vset[i]) / KMH
+            e = (vi - _at(vset, i)) / KMH
             speed_sq += e * e
             speed_n += 1
-            itae_v += t[i] * abs(vi - vset[i])
+            itae_v += t[i] * abs(vi - _at(vset, i))
         need_max = max(need_max, need[i])
         over = late[i] > avail[i]
         request[i] = 1.0 if over else 0.0
@@ -291,7 +297,7 @@ def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, avail, C, out, need, re
                 tor = t[i]
         over_prev = over
     for i in range(slowest, n):
-        if abs((v[i] - vset[i]) / KMH) <= C[C_BAND_KMH]:
+        if abs((v[i] - _at(vset, i)) / KMH) <= C[C_BAND_KMH]:
             back = t[i]
             break
     worst = 0.0  # the command's jerk over its limit

@@ -60,7 +60,10 @@ def figures(t, record, cols, n, set_speed, decel_limit, iso, min_time_gap: float
     need = np.zeros(X.shape[:2])
     request = np.zeros(X.shape[:2])
     row = np.broadcast_to
-    avail, vset = (_per_sample(x, X.shape[:2]) for x in (decel_limit, set_speed))
+    avail = _per_sample(decel_limit, X.shape[:2])
+    vset = np.atleast_1d(np.asarray(set_speed, dtype=float))
+    vset = vset[:, None] if vset.ndim == 1 else vset  # (B, 1) or (B, N): not spread out
+    vset = np.ascontiguousarray(np.broadcast_to(vset, (b, vset.shape[1])))
     K.figures_batch(t, X, np.asarray(cols, dtype=np.int64),
                     np.ascontiguousarray(row(n, b), np.int64),
                     vset, avail, C, out, need, request)  # fmt: skip
