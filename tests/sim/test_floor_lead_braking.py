@@ -1,5 +1,6 @@
 """The kinematic floor's stopping need behind a lead braking gently to a stop from high
-speed: the case a sweep found (docs/control.md, the kinematic floor)."""
+speed: the case a sweep found (docs/control.md, the kinematic floor); and closing fast on
+a lead braking far from its stop, the cases the random scenarios of bench/fuzz.py found."""
 
 import numpy as np
 import pytest
@@ -53,3 +54,38 @@ def test_without_the_stopping_need_below_1_5_ms2_the_host_runs_into_them(scenari
     before = settings_from_mapping(merged(paper, {"floor_lead_braking": 1.5}), "floor 1.5")
     gaps = _stopped_gaps(simulate(scenarios, profile="iso15622", settings=before), scenarios)
     assert (gaps < 2.0).all() and (gaps <= 0.0).any(), gaps  # a run ends at contact: 0
+
+
+#: (host km/h, time gap s, lead km/h, gap m, braking from s, at m/s², grade %, adhesion):
+#: random scenarios of examples/fuzz.yaml that collided within authority with a takeover
+#: request under 1.5 s ahead (bench/fuzz.py): a host closing fast on a slower lead that
+#: brakes at 1.05-1.6 m/s², its stop beyond the floor's horizon, on wet roads and grades
+CLOSING = [(133.94, 1.25, 149.2, 92.46, 11.64, 1.36, -4.8, 0.64),
+           (145.4, 2.15, 64.37, 135.62, 3.38, 1.35, 3.54, 0.47),
+           (140.81, 1.16, 83.97, 141.0, 2.13, 1.26, 3.35, 0.94),
+           (117.8, 1.55, 42.33, 105.06, 2.3, 1.05, 3.66, 0.47),
+           (146.49, 1.14, 140.09, 142.89, 8.1, 1.61, -7.6, 0.66)]  # fmt: skip
+
+
+def test_closing_fast_on_a_lead_braking_far_from_its_stop_it_keeps_off_it(tmp_path):
+    """The closing speed would be gone before the lead stops, so the floor counts the
+    lead's braking however far off its stop (``stopping_need``). It waited for the stop
+    to come within its horizon (5 s; the planner's 10 s) and all five collided, braking
+    at 1.8-2.5 m/s² where 2.8-3.0 was needed."""
+    from fuzzyacc.metrics.suite import run_suite
+
+    scenarios = []
+    for i, (host, h, lead, gap, at, rate, grade, mu) in enumerate(CLOSING):
+        f = tmp_path / f"closing-{i}.yaml"
+        f.write_text(
+            f"duration_s: 40\nhost: {{speed_kmh: {host}, set_speed_kmh: {host}, "
+            f"time_gap_s: {h}, profile: iso15622}}\n"
+            f"lead:\n  gap_m: {gap}\n  speed_kmh: {lead}\n"
+            f"  events: [{{at_s: {at}, brake: {{rate_ms2: {rate}, to_kmh: 0}}}}]\n"
+            f"road: {{grade_pct: {grade}, adhesion: {mu}}}\n"
+        )
+        scenarios.append(load_scenario_file(f)[0])
+    rows = run_suite(scenarios, profile="iso15622")[1]
+    assert not any(r["collision"] for r in rows), [r["min_gap_m"] for r in rows]
+    assert all(r["max_required_decel"] <= 3.5 for r in rows)  # within authority throughout
+    assert min(r["min_gap_m"] for r in rows) >= 2.0

@@ -234,13 +234,22 @@ def closing_need(rng, vr, d0):
 
 @_inline
 def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from, horizon):
-    """``-v² / (2 (d - d0 + v_lead² / (2 b)))`` behind a lead braking at ``b = -lead_acc``
-    (m/s²): the constant deceleration that stops the host at the standstill gap behind
-    the point where the lead will stop. +inf (no need) while the lead brakes at less
-    than ``braking_from`` or would take longer than ``horizon`` s to stop; -inf where
-    even that room is gone."""
+    """Behind a lead braking at ``b = -lead_acc`` (m/s²), the least constant
+    acceleration (m/s², < 0) that keeps the host off the standstill gap ``d0`` behind
+    it: where the closing speed ``u`` would be gone before the lead stops (``2 (d - d0)
+    b <= u v_lead``), ``-(b + u² / (2 (d - d0)))``, its braking counted however far off
+    its stop is; else ``-v² / (2 (d - d0 + v_lead² / (2 b)))``, stopping behind where
+    it will stop. +inf (no need) while the lead brakes at less than ``braking_from``, or
+    for that stop when it would take longer than ``horizon`` s; -inf where even that
+    room is gone."""
     brake = -lead_acc
-    if brake <= braking_from or v <= 0.0 or lead_speed > brake * horizon:
+    if brake <= braking_from or v <= 0.0:
+        return math.inf
+    closing = v - lead_speed
+    gap = rng - d0
+    if closing > 0.0 and gap > 0.0 and 2.0 * gap * brake <= closing * lead_speed:
+        return -(brake + closing * closing / (2.0 * gap))  # the speeds meet first
+    if lead_speed > brake * horizon:
         return math.inf
     room = rng - d0 + lead_speed * lead_speed / (2.0 * brake)
     if room <= 0.0:
