@@ -60,20 +60,20 @@ def figures(t, record, cols, n, set_speed, decel_limit, iso, min_time_gap: float
     need = np.zeros(X.shape[:2])
     request = np.zeros(X.shape[:2])
     row = np.broadcast_to
-    avail = _per_sample(decel_limit, X.shape[:2])
-    vset = np.atleast_1d(np.asarray(set_speed, dtype=float))
-    vset = vset[:, None] if vset.ndim == 1 else vset  # (B, 1) or (B, N): not spread out
-    vset = np.ascontiguousarray(np.broadcast_to(vset, (b, vset.shape[1])))
+    avail = _rows(decel_limit, b, X.shape[1])
+    vset = _rows(set_speed, b)  # one a run stays one: the kernel reads it at index 0
     K.figures_batch(t, X, np.asarray(cols, dtype=np.int64),
                     np.ascontiguousarray(row(n, b), np.int64),
                     vset, avail, C, out, need, request)  # fmt: skip
     return {name: out[:, k] for k, name in enumerate(FIGURES)}, need, request
 
 
-def _per_sample(x, shape) -> np.ndarray:
-    """``x``, one value per row (B,) or per sample (B, N), as (B, N)."""
-    x = np.asarray(x, dtype=float)
-    return np.ascontiguousarray(np.broadcast_to(x[:, None] if x.ndim == 1 else x, shape))
+def _rows(x, b: int, samples: int | None = None) -> np.ndarray:
+    """``x``, one value per row (B,) or per sample (B, N), as ``b`` rows of one value
+    or of its samples, or spread to ``samples`` a row where given."""
+    x = np.atleast_1d(np.asarray(x, dtype=float))
+    x = x[:, None] if x.ndim == 1 else x
+    return np.ascontiguousarray(np.broadcast_to(x, (b, samples or x.shape[1])))
 
 
 def smoothed(t, x, n, window: float) -> np.ndarray:
