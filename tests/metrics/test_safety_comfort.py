@@ -36,6 +36,25 @@ def test_behind_a_braking_vehicle_the_stopping_case():
     assert need[i] > (20.0 - 12.0) ** 2 / 60.0  # the larger of the two cases
 
 
+def test_closing_on_a_braking_vehicle_that_is_still_moving_when_the_speeds_meet():
+    vl = np.maximum(20.0 - 0.8 * T, 0.0)  # brakes gently at 0.8 m/s² from 20 m/s
+    v = np.full(T.size, 30.0)
+    need = required_deceleration(T, v, np.full(T.size, 25.0), vl)
+    i = 100  # t = 2 s: lead at 18.4 m/s, closed in on at 11.6 m/s; 2 gap b <= u v_lead
+    u, b = 30.0 - 18.4, 0.8
+    assert need[i] == pytest.approx(b + u**2 / 50.0, rel=1e-6)
+    # the larger than either case alone: braking at the steady lead's need or to stop
+    # behind where it stops still runs into it
+    assert need[i] > max(u**2 / 50.0, 30.0**2 / (2 * (25.0 + 18.4**2 / (2 * b)))) + 0.5
+    # and exactly enough: braking at it from here, the gap falls to zero and no lower
+    dt = 1e-4
+    s = np.arange(0.0, 20.0, dt)
+    host = 30.0 * s - 0.5 * need[i] * s**2
+    lead = 25.0 + 18.4 * s - 0.5 * b * s**2
+    meet = s < u / (need[i] - b)  # until the speeds meet, both still moving
+    assert np.min((lead - host)[meet]) == pytest.approx(0.0, abs=1e-6)
+
+
 def test_no_vehicle_needs_nothing_and_contact_needs_everything():
     nan = np.full(T.size, np.nan)
     assert (required_deceleration(T, np.full(T.size, 20.0), nan, nan) == 0).all()

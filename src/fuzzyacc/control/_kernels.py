@@ -233,6 +233,18 @@ def closing_need(rng, vr, d0):
 
 
 @_inline
+def meeting_need(closing, lead_speed, room, brake):
+    """Behind a lead at ``lead_speed`` braking at ``brake`` (m/s², >= 0), closed in on at
+    ``closing`` (m/s) with ``room`` m to spare: where the speeds would meet before the
+    lead stops (``2 room b <= u v_lead``), the least constant deceleration (m/s², >= 0)
+    that brings them together as the room runs out, ``b + u² / (2 room)``; NaN where they
+    would not (not closing, no room, or the lead at rest first)."""
+    if closing > 0.0 and room > 0.0 and 2.0 * room * brake <= closing * max(lead_speed, 0.0):
+        return brake + closing * closing / (2.0 * room)
+    return math.nan
+
+
+@_inline
 def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from, horizon):
     """Behind a lead braking at ``b = -lead_acc`` (m/s²), the least constant
     acceleration (m/s², < 0) that keeps the host off the standstill gap ``d0`` behind
@@ -245,10 +257,9 @@ def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from, horizon):
     brake = -lead_acc
     if brake <= braking_from or v <= 0.0:
         return math.inf
-    closing = v - lead_speed
-    gap = rng - d0
-    if closing > 0.0 and gap > 0.0 and 2.0 * gap * brake <= closing * lead_speed:
-        return -(brake + closing * closing / (2.0 * gap))  # the speeds meet first
+    meeting = meeting_need(v - lead_speed, lead_speed, rng - d0, brake)
+    if not math.isnan(meeting):
+        return -meeting
     if lead_speed > brake * horizon:
         return math.inf
     room = rng - d0 + lead_speed * lead_speed / (2.0 * brake)

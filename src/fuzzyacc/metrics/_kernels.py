@@ -18,7 +18,7 @@ import numba as nb
 import numpy as np
 
 from .._numeric import prange_only
-from ..control._kernels import jerk_step
+from ..control._kernels import jerk_step, meeting_need
 from ..units import KMH
 
 _fn = nb.njit(cache=True, nogil=True, error_model="numpy")
@@ -138,16 +138,17 @@ def _ids(gap, vl, lead_id, i):
 
 @_inline
 def _deceleration(v, vl, gap, braking):
-    """The least constant deceleration keeping the host off the vehicle ahead: closing
-    in on it at its speed, or stopping behind where it stops (:mod:`.safety`)."""
+    """The least constant deceleration keeping the host off the vehicle ahead: coming
+    down to its speed before it stops, or else stopping behind where it stops
+    (:mod:`.safety`)."""
     if gap <= 0.0:
         return math.inf
-    closing = _nan_to_num((v - vl) * (v - vl) / (2.0 * gap)) if v > vl else 0.0
-    stopping = 0.0
+    meeting = meeting_need(v - vl, vl, gap, braking)
+    if not math.isnan(meeting):
+        return _nan_to_num(meeting)
     if braking > 0.0:
-        stop_dist = vl * vl / (2.0 * braking)
-        stopping = _nan_to_num(v * v / (2.0 * (gap + stop_dist)))
-    return max(closing, stopping)
+        return _nan_to_num(v * v / (2.0 * (gap + vl * vl / (2.0 * braking))))
+    return 0.0
 
 
 @_inline

@@ -4,11 +4,13 @@ deceleration the situation requires, and takeover requests.
 - ``time_gap_below_s``: time (s) with a vehicle in lane, the host faster than ``MOVING``
   (1 m/s) and gap / speed under ``SHORT_TIME_GAP`` (0.8 s, ISO 15622's least time gap).
 - **required deceleration** (m/s², positive): the least constant deceleration that keeps
-  the host off the vehicle ahead, the larger of two cases. Closing in on a vehicle that
-  holds its speed: ``(v - v_lead)² / (2 gap)`` (the deceleration rate to avoid a crash,
-  DRAC). Behind a braking vehicle (deceleration ``b`` > 0, its 0.5 s-mean): stopping
-  behind where it will stop, ``v² / (2 (gap + v_lead² / (2 b)))``. Zero with no vehicle
-  in lane; at contact (a gap of zero), infinite, and the run ends there. The lead's
+  the host off the vehicle ahead, braking at ``b`` >= 0 (its 0.5 s-mean) and closed in
+  on at ``u = v - v_lead``. Where the speeds would meet before it stops (``2 gap b <= u
+  v_lead``): ``b + u² / (2 gap)``, which for a vehicle holding its speed is the
+  deceleration rate to avoid a crash (DRAC). Otherwise, behind a braking vehicle,
+  stopping behind where it will stop: ``v² / (2 (gap + v_lead² / (2 b)))``; zero when
+  neither closing nor behind a braking vehicle. Zero with no vehicle in lane; at
+  contact (a gap of zero), infinite, and the run ends there. The lead's
   braking is read per stretch with one vehicle ahead (``lead_id``): a cut-out revealing
   a slower car is no braking.
 - a **takeover request** is raised where the ACC cannot keep the car safe on its own:
