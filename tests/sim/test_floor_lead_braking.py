@@ -89,3 +89,40 @@ def test_closing_fast_on_a_lead_braking_far_from_its_stop_it_keeps_off_it(tmp_pa
     assert not any(r["collision"] for r in rows), [r["min_gap_m"] for r in rows]
     assert all(r["max_required_decel"] <= 3.5 for r in rows)  # within authority throughout
     assert min(r["min_gap_m"] for r in rows) >= 2.0
+
+
+#: (host km/h, time gap s, lead km/h, gap m, braking from s, at m/s², grade %, adhesion,
+#: range noise m, seed): random scenarios of examples/fuzz.yaml whose hosts, slowed to
+#: about 6 m/s 5-8 m behind a slower lead, collided when it braked at 7-8 m/s² to a stop,
+#: though a command ramping to full braking at the profile's jerk limit from its first
+#: braking keeps off it (bench/fuzz.py's check of the car's authority)
+HARD = [(60.66, 1.9, 26.37, 21.15, 5.56, 7.53, 0.81, 0.98, 0.173, 1153877300),
+        (59.76, 1.54, 24.57, 21.21, 5.03, 7.41, -4.83, 0.85, 0.374, 216404537),
+        (76.02, 1.09, 28.82, 38.61, 6.52, 6.96, 0.93, 0.39, 0.494, 747864724),
+        (69.35, 1.34, 26.39, 32.31, 5.99, 7.87, -0.36, 0.92, 0.282, 958983698)]  # fmt: skip
+
+
+def test_a_need_beyond_authority_comes_on_at_the_profiles_jerk(tmp_path):
+    """Behind a lead braking harder than the host may, the floor's need is beyond the
+    profile's -3.5 m/s², and the command comes down at the profile's jerk limit (5 m/s³
+    below 5 m/s), not at the floor's comfort jerk of 2.5 m/s³. At that jerk, on the
+    commit before, all four ran into the lead (full braking 1.2-1.9 s after its first
+    braking); now each keeps off it, at full braking 0.9-1.3 s after."""
+    scenarios = []
+    for i, (host, h, lead, gap, at, rate, grade, mu, noise, seed) in enumerate(HARD):
+        f = tmp_path / f"hard-{i}.yaml"
+        f.write_text(
+            f"duration_s: 40\nrun: {{seed: {seed}}}\nhost: {{speed_kmh: {host}, "
+            f"set_speed_kmh: {host}, time_gap_s: {h}, profile: iso15622}}\n"
+            f"lead:\n  gap_m: {gap}\n  speed_kmh: {lead}\n"
+            f"  events: [{{at_s: {at}, brake: {{rate_ms2: {rate}, to_kmh: 0}}}}]\n"
+            f"road: {{grade_pct: {grade}, adhesion: {mu}}}\nradar: {{range_noise_m: {noise}}}\n"
+        )
+        scenarios.append(load_scenario_file(f)[0])
+    runs = simulate(scenarios, profile="iso15622")
+    for s, case in zip(scenarios, HARD, strict=True):
+        run = runs[runs.scenario == s.name]
+        assert np.nanmin(run.gap) > 0.0, s.name
+        t, a_des = run.t.to_numpy(), run.a_des.to_numpy()
+        fall = -np.diff(a_des[t > case[4]]) / (t[1] - t[0])  # m/s³
+        assert 4.0 < fall.max() <= 5.0 + 1e-9, (s.name, fall.max())
