@@ -13,7 +13,11 @@ braking at ISO's jerk limit: :mod:`fuzzyacc.metrics.safety`) and as it was raise
 before (the authority alone, no ramp), side by side. A collision the request did not
 warn of 1.5 s ahead is counted, by the time from the situation's start (the lead's
 first braking; the run's start for a contact before it) to the contact: under 1.5 s,
-no request could have come 1.5 s ahead.
+no request could have come 1.5 s ahead. A collision is **within the car's authority**
+where, from the situation's start, the command ramping from its value at ISO's jerk
+limit to the deceleration the road gives (and held) would have kept the host off the
+lead as it was recorded: the same ramp the request allows, with no time to see the
+braking, so it counts every collision the car could have avoided and some it could not.
 
 Last line: one JSON object with ``samples``, ``seconds``, ``exceptions``,
 ``non_finite_runs``, ``collisions``, and for each trigger (``request``,
@@ -22,8 +26,11 @@ request before them), ``median_warning_s`` and ``requests_without_collision`` (r
 that asked the driver to take over and did not collide: the price of asking early);
 ``late_collisions_sudden`` and ``late_collisions_with_time`` (the request's late or
 missing warnings of contacts less than 1.5 s, or at least 1.5 s, after the situation
-began: the lead's first braking, or the run's start for a contact before any). Goals:
-no exception, no non-finite run, no late warning where there was time.
+began: the lead's first braking, or the run's start for a contact before any);
+``collisions_within_authority``, ``late_within_authority`` (of those, warned late or
+not at all) and ``late_within_authority_with_time`` (of those, 1.5 s or more after the
+situation began). Goals: no exception, no non-finite run, no collision within
+authority warned late where there was time.
 
 Run as ``.venv/bin/python bench/fuzz.py`` (``--samples N`` for fewer).
 """
@@ -61,6 +68,40 @@ def _warnings(got) -> np.ndarray:
     return np.where(np.isfinite(w) & (w >= 0.0), w, np.nan)[np.isfinite(hit)]
 
 
+def _within_authority(t, rec, start, end, available, iso) -> np.ndarray:
+    """Per row of ``rec`` (B, T, channels), whether its host could have kept off the
+    vehicle ahead from sample ``start`` on (per row), its command ramping from its value
+    there at ISO's jerk limit to the deceleration ``available`` (m/s², per row) and held:
+    against the lead's recorded speed up to the contact (sample ``end``), and after it
+    the lead's deceleration over its last 0.5 s, to a stop. No braking the ACC may
+    command is faster than that ramp, so a contact this avoids was one the car had the
+    authority to avoid."""
+    dt = t[1] - t[0]
+    rows = np.arange(len(rec))
+    at = {c: rec[:, :, CHANNELS.index(c)] for c in ("speed", "a_des", "gap", "lead_speed")}
+    v, a, gap, vl = (at[c][rows, start] for c in ("speed", "a_des", "gap", "lead_speed"))
+    back = np.maximum(end - round(0.5 / dt), start)
+    rate = np.maximum(at["lead_speed"][rows, back] - at["lead_speed"][rows, end], 0.0)
+    rate = np.where(end > back, rate / ((end - back) * dt), 0.0)
+    clear = np.zeros(len(rec), dtype=bool)
+    kept = np.ones(len(rec), dtype=bool)
+    k = start.copy()
+    while (going := kept & ~clear).any():
+        jerk = np.interp(v, (iso.speed_low, iso.speed_high),
+                         (iso.jerk_low_speed, iso.jerk_high_speed))  # fmt: skip
+        a = np.maximum(a - jerk * dt, -available)
+        v_next = np.maximum(v + a * dt, 0.0)
+        k = k + 1
+        vl_next = np.where(k <= end, at["lead_speed"][rows, np.minimum(k, end)],
+                           np.maximum(vl - rate * dt, 0.0))  # fmt: skip
+        gap = gap + 0.5 * (vl + vl_next - v - v_next) * dt
+        v, vl = v_next, vl_next
+        kept &= ~(going & (gap <= 0.0))
+        # at rest the gap cannot close any further; a minute on is as good as never
+        clear |= (v <= 0.0) | (k - start > round(60.0 / dt))
+    return kept
+
+
 def _chunk(sweep, indices, authority, iso) -> dict:
     scenarios = [sweep.scenario(i) for i in indices]
     t, rec = run_arrays(scenarios, profile="iso15622")
@@ -72,19 +113,23 @@ def _chunk(sweep, indices, authority, iso) -> dict:
                                                                        strict=True)])  # fmt: skip
     got = B.figures(t, rec, COLS, n, vset, has, iso)[0]
     finite &= np.isfinite(got["rms_jerk"]) & np.isfinite(got["min_decel_2s"])
-    rec[:, :, CHANNELS.index("a_des")] = -1e9  # no ramp left: the trigger as it was
-    before = B.figures(t, rec, COLS, n, vset, np.full(len(n), authority), iso)[0]
     hit = np.isfinite(got["collision_s"])
     brake_at = np.array([sweep.values(i)[BRAKE_AT] for i in indices])
     # the situation began with the lead's braking, or with the run where the contact came
     # before any braking
     onset = np.where(got["collision_s"] > brake_at, brake_at, 0.0)
+    rows = np.flatnonzero(hit)
+    start = np.searchsorted(t, onset[rows])
+    contact = np.searchsorted(t, got["collision_s"][rows])
+    within = _within_authority(t, rec[rows], start, contact, has[rows, start], iso)
+    rec[:, :, CHANNELS.index("a_des")] = -1e9  # no ramp left: the trigger as it was
+    before = B.figures(t, rec, COLS, n, vset, np.full(len(n), authority), iso)[0]
     since_braking = (got["collision_s"] - onset)[hit]
     asked = {k: int((np.isfinite(f["takeover_request_s"]) & ~hit).sum())
              for k, f in (("request", got), ("authority_only", before))}  # fmt: skip
     return {"n": len(indices), "non_finite": int((~finite).sum()), "collisions": int(hit.sum()),
             "request": _warnings(got), "authority_only": _warnings(before),
-            "since_braking": since_braking, "asked": asked}  # fmt: skip
+            "since_braking": since_braking, "within": within, "asked": asked}  # fmt: skip
 
 
 def _summary(w: np.ndarray) -> dict:
@@ -116,7 +161,7 @@ def main(argv=None) -> dict:
     print(file=sys.stderr)
     seconds = time.perf_counter() - began
     join = {k: np.concatenate([c[k] for c in parts]) if parts else np.zeros(0)
-            for k in ("request", "authority_only", "since_braking")}  # fmt: skip
+            for k in ("request", "authority_only", "since_braking", "within")}  # fmt: skip
     ours, before = _summary(join["request"]), _summary(join["authority_only"])
     for key, got in (("request", ours), ("authority_only", before)):
         got["requests_without_collision"] = sum(c["asked"][key] for c in parts)
@@ -127,7 +172,11 @@ def main(argv=None) -> dict:
            "collisions": sum(c["collisions"] for c in parts), "request": ours,
            "authority_only": before,
            "late_collisions_sudden": int(np.sum(since[late] < WARNING)),
-           "late_collisions_with_time": int(np.sum(since[late] >= WARNING))}  # fmt: skip
+           "late_collisions_with_time": int(np.sum(since[late] >= WARNING)),
+           "collisions_within_authority": int(join["within"].sum()),
+           "late_within_authority": int(np.sum(join["within"] & late)),
+           "late_within_authority_with_time": int(np.sum(join["within"] & late
+                                                         & (since >= WARNING)))}  # fmt: skip
     if first_error:
         print(f"first exception: {first_error}")
     print(
@@ -146,6 +195,12 @@ def main(argv=None) -> dict:
     print(
         f"warned late or not at all: {out['late_collisions_sudden']} within 1.5 s of the "
         f"situation's start, {out['late_collisions_with_time']} later"
+    )
+    print(
+        f"within the car's authority from the situation's start: "
+        f"{out['collisions_within_authority']} collisions, "
+        f"{out['late_within_authority']} of them warned late or not at all, "
+        f"{out['late_within_authority_with_time']} 1.5 s or more after it"
     )
     print(json.dumps(out))
     return out
