@@ -93,21 +93,27 @@ def test_closing_fast_on_a_lead_braking_far_from_its_stop_it_keeps_off_it(tmp_pa
 
 #: (host km/h, time gap s, lead km/h, gap m, braking from s, at m/s², grade %, adhesion,
 #: range noise m, seed): random scenarios of examples/fuzz.yaml whose hosts, slowed to
-#: about 6 m/s 5-8 m behind a slower lead, collided when it braked at 7-8 m/s² to a stop,
+#: 6-9 m/s 5-14 m behind a slower lead, collided when it braked at 7-8 m/s² to a stop,
 #: though a command ramping to full braking at the profile's jerk limit from its first
-#: braking keeps off it (bench/fuzz.py's check of the car's authority)
-HARD = [(60.66, 1.9, 26.37, 21.15, 5.56, 7.53, 0.81, 0.98, 0.173, 1153877300),
-        (59.76, 1.54, 24.57, 21.21, 5.03, 7.41, -4.83, 0.85, 0.374, 216404537),
-        (76.02, 1.09, 28.82, 38.61, 6.52, 6.96, 0.93, 0.39, 0.494, 747864724),
-        (69.35, 1.34, 26.39, 32.31, 5.99, 7.87, -0.36, 0.92, 0.282, 958983698)]  # fmt: skip
+#: braking keeps off it (bench/fuzz.py's check of the car's authority); the last on a
+#: wet downhill that gives 3.0 m/s², less than the profile's 3.5
+HARD = [
+    (60.66, 1.9, 26.37, 21.15, 5.56, 7.53, 0.81, 0.98, 0.173, 1153877300),
+    (59.76, 1.54, 24.57, 21.21, 5.03, 7.41, -4.83, 0.85, 0.374, 216404537),
+    (76.02, 1.09, 28.82, 38.61, 6.52, 6.96, 0.93, 0.39, 0.494, 747864724),
+    (69.35, 1.34, 26.39, 32.31, 5.99, 7.87, -0.36, 0.92, 0.282, 958983698),
+    (60.158, 1.118, 33.08, 44.365, 15.048, 7.186, -6.792, 0.444, 0.025, 2012387764),
+]
 
 
 def test_a_need_beyond_authority_comes_on_at_the_profiles_jerk(tmp_path):
-    """Behind a lead braking harder than the host may, the floor's need is beyond the
-    profile's -3.5 m/s², and the command comes down at the profile's jerk limit (5 m/s³
-    below 5 m/s), not at the floor's comfort jerk of 2.5 m/s³. At that jerk, on the
-    commit before, all four ran into the lead (full braking 1.2-1.9 s after its first
-    braking); now each keeps off it, at full braking 0.9-1.3 s after."""
+    """Behind a lead braking harder than the profile lets the host (and so soon with
+    a need beyond it), the command comes down at the profile's jerk limit (5 m/s³ below
+    5 m/s), not at the floor's comfort jerk of 2.5 m/s³. At that jerk, on the commits
+    before, all five ran into the lead (the first four reached full braking 1.2-1.9 s
+    after its first braking; the fifth, whose need stayed inside the profile's 3.5 m/s²
+    but beyond the 3.0 its road gives, also with the jerk raised for needs beyond the
+    profile alone); now each keeps off it."""
     scenarios = []
     for i, (host, h, lead, gap, at, rate, grade, mu, noise, seed) in enumerate(HARD):
         f = tmp_path / f"hard-{i}.yaml"

@@ -83,8 +83,9 @@ floor_relaxation: [1.0, 0.2]   # 1/s, 1/s^2
 floor_closing_speed: 2.0       # m/s
 # the floor binds at once (it is not faded in like a change of controller) but pulls the
 # command down at most this fast: ISO 15622's comfort jerk at speed, so no step in the
-# command exceeds it; a need beyond what the profile may command comes on at the
-# profile's own jerk limit (faster at low speed) [est]
+# command exceeds it; a need beyond what the profile may command, or behind a lead
+# braking harder than that, comes on at the profile's own jerk limit (faster at low
+# speed) [est]
 floor_jerk: 2.5                # m/s^3
 # a third need, behind a lead that brakes harder than this (beyond gentle service
 # braking: it may be stopping): the deceleration that stops the host at the standstill
