@@ -87,9 +87,7 @@ def _within_authority(t, rec, start, end, available, iso) -> np.ndarray:
     kept = np.ones(len(rec), dtype=bool)
     k = start.copy()
     while (going := kept & ~clear).any():
-        jerk = np.interp(v, (iso.speed_low, iso.speed_high),
-                         (iso.jerk_low_speed, iso.jerk_high_speed))  # fmt: skip
-        a = np.maximum(a - jerk * dt, -available)
+        a = np.maximum(a - iso.jerk_limit(v) * dt, -available)
         v_next = np.maximum(v + a * dt, 0.0)
         k = k + 1
         vl_next = np.where(k <= end, at["lead_speed"][rows, np.minimum(k, end)],
