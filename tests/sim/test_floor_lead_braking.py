@@ -1,6 +1,7 @@
 """The kinematic floor's stopping need behind a lead braking gently to a stop from high
-speed: the case a sweep found (docs/control.md, the kinematic floor); and closing fast on
-a lead braking far from its stop, the cases the random scenarios of bench/fuzz.py found."""
+speed: the case a sweep found (docs/control.md, the kinematic floor); closing fast on a
+lead braking far from its stop, and slow behind a lead braking harder than the host may:
+the cases the random scenarios of bench/fuzz.py found."""
 
 import numpy as np
 import pytest
@@ -56,6 +57,25 @@ def test_without_the_stopping_need_below_1_5_ms2_the_host_runs_into_them(scenari
     assert (gaps < 2.0).all() and (gaps <= 0.0).any(), gaps  # a run ends at contact: 0
 
 
+def _drawn(path, host, h, lead, gap, at, rate, grade, mu, noise=None, seed=None):
+    """One draw of examples/fuzz.yaml written out as a scenario file at ``path`` and
+    loaded: the host at its set speed ``host`` (km/h) and time gap ``h`` (s), the lead
+    ``gap`` m ahead at ``lead`` km/h braking at ``rate`` m/s² to a stop from ``at`` s,
+    the road's grade (%) and adhesion, and the radar's range noise (m) and the run's
+    seed where given."""
+    text = (
+        f"duration_s: 40\nhost: {{speed_kmh: {host}, set_speed_kmh: {host}, "
+        f"time_gap_s: {h}, profile: iso15622}}\n"
+        f"lead:\n  gap_m: {gap}\n  speed_kmh: {lead}\n"
+        f"  events: [{{at_s: {at}, brake: {{rate_ms2: {rate}, to_kmh: 0}}}}]\n"
+        f"road: {{grade_pct: {grade}, adhesion: {mu}}}\n"
+    )
+    if noise is not None:
+        text += f"radar: {{range_noise_m: {noise}}}\nrun: {{seed: {seed}}}\n"
+    path.write_text(text)
+    return load_scenario_file(path)[0]
+
+
 #: (host km/h, time gap s, lead km/h, gap m, braking from s, at m/s², grade %, adhesion):
 #: random scenarios of examples/fuzz.yaml that collided within authority with a takeover
 #: request under 1.5 s ahead (bench/fuzz.py): a host closing fast on a slower lead that
@@ -74,17 +94,7 @@ def test_closing_fast_on_a_lead_braking_far_from_its_stop_it_keeps_off_it(tmp_pa
     at 1.8-2.5 m/s² where 2.8-3.0 was needed."""
     from fuzzyacc.metrics.suite import run_suite
 
-    scenarios = []
-    for i, (host, h, lead, gap, at, rate, grade, mu) in enumerate(CLOSING):
-        f = tmp_path / f"closing-{i}.yaml"
-        f.write_text(
-            f"duration_s: 40\nhost: {{speed_kmh: {host}, set_speed_kmh: {host}, "
-            f"time_gap_s: {h}, profile: iso15622}}\n"
-            f"lead:\n  gap_m: {gap}\n  speed_kmh: {lead}\n"
-            f"  events: [{{at_s: {at}, brake: {{rate_ms2: {rate}, to_kmh: 0}}}}]\n"
-            f"road: {{grade_pct: {grade}, adhesion: {mu}}}\n"
-        )
-        scenarios.append(load_scenario_file(f)[0])
+    scenarios = [_drawn(tmp_path / f"closing-{i}.yaml", *case) for i, case in enumerate(CLOSING)]
     rows = run_suite(scenarios, profile="iso15622")[1]
     assert not any(r["collision"] for r in rows), [r["min_gap_m"] for r in rows]
     assert all(r["max_required_decel"] <= 3.5 for r in rows)  # within authority throughout
@@ -114,17 +124,7 @@ def test_a_need_beyond_authority_comes_on_at_the_profiles_jerk(tmp_path):
     after its first braking; the fifth, whose need stayed inside the profile's 3.5 m/s²
     but beyond the 3.0 its road gives, also with the jerk raised for needs beyond the
     profile alone); now each keeps off it."""
-    scenarios = []
-    for i, (host, h, lead, gap, at, rate, grade, mu, noise, seed) in enumerate(HARD):
-        f = tmp_path / f"hard-{i}.yaml"
-        f.write_text(
-            f"duration_s: 40\nrun: {{seed: {seed}}}\nhost: {{speed_kmh: {host}, "
-            f"set_speed_kmh: {host}, time_gap_s: {h}, profile: iso15622}}\n"
-            f"lead:\n  gap_m: {gap}\n  speed_kmh: {lead}\n"
-            f"  events: [{{at_s: {at}, brake: {{rate_ms2: {rate}, to_kmh: 0}}}}]\n"
-            f"road: {{grade_pct: {grade}, adhesion: {mu}}}\nradar: {{range_noise_m: {noise}}}\n"
-        )
-        scenarios.append(load_scenario_file(f)[0])
+    scenarios = [_drawn(tmp_path / f"hard-{i}.yaml", *case) for i, case in enumerate(HARD)]
     runs = simulate(scenarios, profile="iso15622")
     for s, case in zip(scenarios, HARD, strict=True):
         run = runs[runs.scenario == s.name]

@@ -517,7 +517,7 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
     # gets all the jerk the profile allows (ISO's limit, twice the comfort jerk at low
     # speed): there the ramp's lost time is lost gap
     step = G[G_FLOOR_JERK] * G[G_DT]
-    if floor <= G[G_AMIN] or A[b, A_LEAD_ACC] <= G[G_AMIN]:
+    if floor <= G[G_AMIN] or lead_acc <= G[G_AMIN]:
         step = max(step, jerk_step(v, G[G_DT], G[G_JLO], G[G_JHI], G[G_VLO], G[G_VHI]))
     A[b, A_AFC] = min(a_fc, max(floor, a_prev - step))
     A[b, A_VR_PREV] = vr
