@@ -35,5 +35,5 @@ def test_the_curve_speed_is_the_least_over_every_knot_ahead():
         v = float(rng.uniform(0, 45))
         kappa = float(rng.choice([0.0, rng.uniform(-0.05, 0.05)]))
         k0 = knot_at(xs, 0, x, 0)
-        got = T.curve_speed(cv, 0, xs, ks, x, v, kappa, k0)
+        got = T.curve_speed(cv, 0, xs, *T.bend_tables(cv, xs, ks), x, v, kappa, k0)
         assert got == _by_definition(cv[0], xs[0], ks[0], x, v, kappa)

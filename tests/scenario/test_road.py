@@ -10,7 +10,14 @@ import pytest
 from fuzzyacc.errors import FormatError
 from fuzzyacc.scenario import _road as K
 from fuzzyacc.scenario.files import load_scenario_file
-from fuzzyacc.scenario.road import SAMPLE_M, Curve, centreline, curvature_knots, heading
+from fuzzyacc.scenario.road import (
+    SAMPLE_M,
+    Curve,
+    centreline,
+    centrelines,
+    curvature_knots,
+    heading,
+)
 
 
 @nb.njit
@@ -167,6 +174,41 @@ def test_a_straight_road_has_no_samples_and_no_bends():
     s0, cl = centreline(xs, ks)
     assert cl.shape == (0, 5)
     assert _centre(cl, s0, 123.4) == (123.4, 0.0, 0.0, 0.0)
+
+
+def test_a_batch_of_roads_gives_each_road_its_own_samples():
+    """The roads of a batch are sampled side by side into one array, on all threads:
+    each road's rows are those the one-road kernel gives it alone, a straight road
+    has none, and the bounds hold them in the batch's order."""
+    curved = [
+        [Curve(100.0, 600.0, 250.0)],
+        [],
+        [Curve(50.3, 80.0, 400.0, 60.0, False), Curve(700.0, 40.0, 125.0, 30.0)],
+        [Curve(0.0, 10.0, 1500.0, 5.0)],
+    ]
+    roads = [curvature_knots(c) for c in curved]
+    s0, first, samples = centrelines(roads)
+    assert first[0] == 0 and first[-1] == samples.shape[0] and np.all(np.diff(first) >= 0)
+    for r, (xs, ks) in enumerate(roads):
+        rows = samples[first[r] : first[r + 1]]
+        if not curved[r]:
+            assert rows.shape[0] == 0
+            continue
+        alone = np.empty_like(rows)
+        K.plan_view(np.asarray(xs), np.asarray(ks), s0[r], alone)
+        assert s0[r] == curved[r][0].start  # where the first bend begins
+        np.testing.assert_array_equal(rows, alone)
+        assert rows.shape[0] == math.ceil((xs[-1] - s0[r]) / SAMPLE_M) + 1
+
+
+@pytest.mark.parametrize(("radius", "tol"), [(10.0, 1e-12), (20.0, 1e-14), (125.0, 1e-14)])
+def test_the_samples_cosine_and_sine_are_the_headings(radius, tol):
+    """Between the library's values every few samples, a sample's cosine and sine come
+    by the angle sum from the one before: they stay those of its heading."""
+    s0, cl = centreline(*curvature_knots([Curve(10.0, 600.0, radius, 30.0)]))
+    assert cl.shape[0] > 3 * K.RESYNC
+    np.testing.assert_allclose(cl[:, 3], np.cos(cl[:, 2]), rtol=0, atol=tol)
+    np.testing.assert_allclose(cl[:, 4], np.sin(cl[:, 2]), rtol=0, atol=tol)
 
 
 def test_a_radar_on_a_bend_sees_the_chord():

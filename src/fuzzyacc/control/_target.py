@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 
 import numba as nb
+import numpy as np
 
 _inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
@@ -45,24 +46,49 @@ CV_SET_SPEED, CV_LATERAL, CV_DECEL, CV_LEAD, CV_CURVED, CV_WIDTH, CV_N = range(7
 
 
 @_inline
-def curve_speed(cv, b, xs, ks, x, v, kappa_here, k0):
+def curve_speed(cv, b, xs, allow, first_least, x, v, kappa_here, k0):
     """The set speed (m/s) the bends of row ``b``'s road allow a host at station ``x``
     (m) driving at ``v``: the driver's, or less where a bend's radius at the allowed
     lateral acceleration limits it, now (``kappa_here``, 1/m) or ahead (the curvature
-    knots ``xs, ks`` of the row after ``k0``, the last at or before ``x``), reached at
-    the planned deceleration ``CV_LEAD`` seconds before the knot."""
+    knots ``xs`` of the row after ``k0``, the last at or before ``x``), reached at the
+    planned deceleration ``CV_LEAD`` seconds before the knot.
+
+    ``allow`` and ``first_least`` come from :func:`bend_tables`: the square of the speed
+    each knot allows, and the knot from each on whose allowance plus the braking room
+    to it is least. Knots within the lead distance have no room: their allowances
+    count as they are; of those beyond, that one knot is the least whatever the host's
+    station, since the room to every knot then differs by the same distance."""
     limit = cv[b, CV_SET_SPEED]
     lateral = cv[b, CV_LATERAL]
     if abs(kappa_here) > 0.0:
         limit = min(limit, math.sqrt(lateral / abs(kappa_here)))
     ahead_by = cv[b, CV_LEAD] * v
-    braking = 2.0 * cv[b, CV_DECEL]
     least = math.inf  # the least square of a speed that a knot ahead allows
-    for k in range(k0 if xs[b, k0] > x else k0 + 1, xs.shape[1]):
-        room = max(xs[b, k] - x - ahead_by, 0.0)
-        if braking * room >= min(least, limit * limit):
-            break  # knots further on allow more: the knots are in order of station
-        kappa = abs(ks[b, k])
-        if kappa > 0.0 and xs[b, k] > x:
-            least = min(least, lateral / kappa + braking * room)
+    k = k0 if xs[b, k0] > x else k0 + 1
+    reach = x + ahead_by
+    while k < xs.shape[1] and xs[b, k] <= reach:  # no room to brake before these
+        least = min(least, allow[b, k])
+        k += 1
+    if k < xs.shape[1] and first_least[b, k] >= 0:
+        j = first_least[b, k]
+        least = min(least, allow[b, j] + 2.0 * cv[b, CV_DECEL] * (xs[b, j] - x - ahead_by))
     return min(limit, math.sqrt(least))
+
+
+def bend_tables(cv, xs, ks):
+    """The tables :func:`curve_speed` reads, for the rows' curvature knots ``xs, ks``
+    (rows, knots) and curve speed parameters ``cv``: per knot, the square of the speed
+    it allows (m²/s²; infinite on a straight), and the knot from it on whose allowance
+    plus the braking room to it is least (-1 where none is a bend)."""
+    with np.errstate(divide="ignore"):
+        allow = cv[:, CV_LATERAL, None] / np.abs(ks)
+    ranked = allow + 2.0 * cv[:, CV_DECEL, None] * xs  # the room less its common part
+    first_least = np.full(xs.shape, -1, dtype=np.int64)
+    best = np.full(xs.shape[0], math.inf)
+    at = np.full(xs.shape[0], -1, dtype=np.int64)
+    for k in range(xs.shape[1] - 1, -1, -1):
+        better = ranked[:, k] < best
+        best = np.where(better, ranked[:, k], best)
+        at = np.where(better, k, at)
+        first_least[:, k] = at
+    return allow, first_least

@@ -9,12 +9,18 @@ import math
 import numba as nb
 import numpy as np
 
+from .._numeric import prange_only
+
 #: the spacing of the centreline samples (m): the cubic interpolation between them is
 #: exact to about ``SAMPLE_M**4 * kappa**3 / 384`` (1e-7 m at 125 m radius)
 SAMPLE_M = 2.0
 #: the largest angle (rad) whose cosine and sine :func:`cos_sin` takes from the series
 #: (their error there below 1e-13)
 SERIES_ANGLE = 0.2
+#: how often (samples) :func:`plan_view` takes the heading's cosine and sine from the
+#: library rather than by the angle sum from the sample before (their error then adds
+#: up to about 1e-15 at radii from 20 m, 7e-13 at the least, 10 m)
+RESYNC = 32
 # 3-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5
 _GL_X = (0.5 - 0.5 * math.sqrt(0.6), 0.5, 0.5 + 0.5 * math.sqrt(0.6))
 _GL_W = (5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0)
@@ -37,15 +43,14 @@ def cos_sin(d):
 
 
 @_inline
-def _heading(xs, ks, theta, k, s):
+def _heading(xs, ks, theta, half_slope, k, s):
     """Heading (rad) at station ``s`` within the curvature segment from knot ``k``
-    (heading ``theta[k]`` there; the last knot's segment runs straight on)."""
-    ds = s - xs[k]
+    (heading ``theta[k]`` there, half the curvature's slope ``half_slope[k]``; the last
+    knot's segment runs straight on)."""
     if k == xs.shape[0] - 1:
         return theta[k]
-    span = xs[k + 1] - xs[k]
-    slope = (ks[k + 1] - ks[k]) / span if span > 0.0 else 0.0
-    return theta[k] + ds * (ks[k] + 0.5 * slope * ds)
+    ds = s - xs[k]
+    return theta[k] + ds * (ks[k] + half_slope[k] * ds)
 
 
 @_fn
@@ -54,17 +59,22 @@ def plan_view(xs, ks, s0, out):
     station ``s0`` (a knot): x, y (m), heading (rad), its cosine and sine. The heading
     is the exact integral of the piecewise-linear curvature ``ks`` at knots ``xs``; the
     position its cosine's and sine's integrals, by Gauss-Legendre on each piece between
-    samples and knots (the heading a quadratic there: exact to rounding)."""
+    samples and knots (the heading a quadratic there: exact to rounding). The heading's
+    cosine and sine come by the angle sum from the sample before, from the library's
+    every :data:`RESYNC` samples."""
     m = xs.shape[0]
     theta = np.zeros(m)
+    half_slope = np.zeros(m)  # each segment's, once: not a division per point
     for k in range(1, m):
         theta[k] = theta[k - 1] + 0.5 * (ks[k] + ks[k - 1]) * (xs[k] - xs[k - 1])
+        span = xs[k] - xs[k - 1]
+        half_slope[k - 1] = 0.5 * (ks[k] - ks[k - 1]) / span if span > 0.0 else 0.0
     k = 0
     while k < m - 1 and xs[k + 1] <= s0:
         k += 1
     x, y = s0, 0.0
     a = s0
-    th0 = _heading(xs, ks, theta, k, s0)  # the heading at the sample before
+    th0 = _heading(xs, ks, theta, half_slope, k, s0)  # the heading at the sample before
     c0, s_0 = math.cos(th0), math.sin(th0)
     for i in range(out.shape[0]):
         b = s0 + i * SAMPLE_M
@@ -72,19 +82,39 @@ def plan_view(xs, ks, s0, out):
             end = min(b, xs[k + 1]) if k < m - 1 else b
             w = end - a
             for g in range(3):  # the turn from the sample before is small: the series
-                c, sn = cos_sin(_heading(xs, ks, theta, k, a + _GL_X[g] * w) - th0)
+                c, sn = cos_sin(_heading(xs, ks, theta, half_slope, k, a + _GL_X[g] * w) - th0)
                 x += _GL_W[g] * w * (c0 * c - s_0 * sn)
                 y += _GL_W[g] * w * (s_0 * c + c0 * sn)
             a = end
             if k < m - 1 and a >= xs[k + 1]:
                 k += 1
-        th = _heading(xs, ks, theta, k, b)
+        th = _heading(xs, ks, theta, half_slope, k, b)
+        if i % RESYNC == 0:
+            c0, s_0 = math.cos(th), math.sin(th)
+        else:  # the turn since the sample before is small: the series
+            c, sn = cos_sin(th - th0)
+            c0, s_0 = c0 * c - s_0 * sn, s_0 * c + c0 * sn
+        th0 = th
         out[i, 0] = x
         out[i, 1] = y
         out[i, 2] = th
-        c0, s_0, th0 = math.cos(th), math.sin(th), th
         out[i, 3] = c0
         out[i, 4] = s_0
+
+
+def _plan_views(xs, ks, knot_first, s0, first, out):
+    """:func:`plan_view` for many roads at once, one per row, on all threads: row ``r``'s
+    curvature knots are ``xs, ks[knot_first[r]:knot_first[r + 1]]``, its samples
+    ``out[first[r]:first[r + 1]]`` from station ``s0[r]`` (none for a straight road)."""
+    for r in nb.prange(s0.shape[0]):
+        if first[r + 1] > first[r]:
+            lo, hi = knot_first[r], knot_first[r + 1]
+            plan_view(xs[lo:hi], ks[lo:hi], s0[r], out[first[r] : first[r + 1]])
+
+
+plan_views = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=prange_only())(
+    _plan_views
+)
 
 
 @_inline

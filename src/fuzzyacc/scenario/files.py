@@ -141,8 +141,8 @@ class Grade(_Knots):
     pct: list[Annotated[Real, Field(ge=-30, le=30)]] = Field(min_length=1)
 
 
-#: how far along the road bends may reach (m): the centreline is sampled every 2 m up
-#: to the last bend's end
+#: how far along the road bends may reach (m): the centreline is sampled every
+#: ``SAMPLE_M`` (4 m) up to the last bend's end
 MAX_BENDS_M = 100_000.0
 
 

@@ -20,9 +20,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._road import SAMPLE_M, plan_view
+from ._road import SAMPLE_M, plan_views
 
-__all__ = ["SAMPLE_M", "Curve", "Lanes", "centreline", "curvature_knots", "heading"]
+__all__ = [
+    "SAMPLE_M",
+    "Curve",
+    "Lanes",
+    "centreline",
+    "centrelines",
+    "curvature_knots",
+    "heading",
+]
 
 
 @dataclass(frozen=True)
@@ -84,15 +92,35 @@ def centreline(xs, ks) -> tuple[float, np.ndarray]:
     (n, 5) of x, y (m), heading (rad) and the heading's cosine and sine every
     :data:`SAMPLE_M`; none for a straight road. The line starts at (station, 0) heading
     along x."""
-    xs, ks = np.asarray(xs, float), np.asarray(ks, float)
+    s0, _, samples = centrelines([(xs, ks)])
+    return float(s0[0]), samples
+
+
+def _stretch(xs: np.ndarray, ks: np.ndarray) -> tuple[float, int]:
+    """The curved stretch's first station (m) and its number of samples (0: straight)."""
     curved = np.nonzero(ks != 0.0)[0]
     if curved.size == 0:
-        return 0.0, np.zeros((0, 5))
+        return 0.0, 0
     s0 = xs[max(curved[0] - 1, 0)]
     s1 = xs[min(curved[-1] + 1, xs.size - 1)]
-    out = np.empty((int(np.ceil((s1 - s0) / SAMPLE_M)) + 1, 5))
-    plan_view(xs, ks, s0, out)
-    return float(s0), out
+    return float(s0), int(np.ceil((s1 - s0) / SAMPLE_M)) + 1
+
+
+def centrelines(roads) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`centreline` of each of ``roads`` (pairs of curvature knots ``xs, ks``), in
+    one array: the first stations, the row bounds (road ``r``'s samples are rows
+    ``first[r]:first[r + 1]``) and the samples, computed on all threads into the one
+    array (a batch of long curved roads holds hundreds of MB of them)."""
+    knots = [(np.asarray(xs, float), np.asarray(ks, float)) for xs, ks in roads]
+    stretches = [_stretch(xs, ks) for xs, ks in knots]
+    s0 = np.array([a for a, _ in stretches], dtype=float)
+    first = np.cumsum([0] + [n for _, n in stretches]).astype(np.int64)
+    knot_first = np.cumsum([0] + [xs.size for xs, _ in knots]).astype(np.int64)
+    samples = np.empty((int(first[-1]), 5))
+    if knots:
+        flat_x, flat_k = (np.concatenate(k) for k in zip(*knots, strict=True))
+        plan_views(flat_x, flat_k, knot_first, s0, first, samples)
+    return s0, first, samples
 
 
 @dataclass(frozen=True)

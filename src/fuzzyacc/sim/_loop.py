@@ -100,8 +100,12 @@ NO_CONTACT, CONTACT, FROZEN = 0.0, 1.0, 2.0
 #: (``lat_t`` s, ``lat_d`` m, quintic between), its width and length (``size``, m);
 #: the road's curvature knots (``curv_s`` m, ``curv_k`` 1/m); its centreline samples
 #: (``cl``, rows ``cl_first[b]:cl_first[b + 1]`` from station ``cl_s0[b]``); the curve
-#: speed parameters (``cv``, :data:`..control._target.CV_N` columns)
-Geometry = namedtuple("Geometry", "lat_t lat_d size curv_s curv_k cl cl_first cl_s0 cv")
+#: speed parameters (``cv``, :data:`..control._target.CV_N` columns) and the tables
+#: the curve speed reads per knot (``bend_allow``, ``bend_least``:
+#: :func:`..control._target.bend_tables`)
+Geometry = namedtuple(
+    "Geometry", "lat_t lat_d size curv_s curv_k cl cl_first cl_s0 cv bend_allow bend_least"
+)
 # the upper controller's status for the record (``U``)
 U_DSAFE, U_FOLLOW, U_HOLD, U_N = range(4)
 
@@ -240,7 +244,9 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
         W[W_A, j] = S[b, P.S_A]
         W[W_TARGET, j] = target
         if curved:
-            W[W_SET_SPEED, j] = T.curve_speed(geo.cv, b, geo.curv_s, geo.curv_k, x, v, kappa, ck)
+            W[W_SET_SPEED, j] = T.curve_speed(
+                geo.cv, b, geo.curv_s, geo.bend_allow, geo.bend_least, x, v, kappa, ck
+            )
         else:
             W[W_SET_SPEED, j] = geo.cv[b, T.CV_SET_SPEED]
         if target < 0:

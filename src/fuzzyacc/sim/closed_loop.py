@@ -20,6 +20,7 @@ driver's, lowered for bends).
 from __future__ import annotations
 
 from functools import cache
+from itertools import chain
 
 import numba
 import numpy as np
@@ -32,7 +33,7 @@ from ..control.settings import DEFAULT_PROFILE
 from ..errors import FuzzyaccError, SimulationError
 from ..scenario import _kernels as K
 from ..scenario.lead import Lead
-from ..scenario.road import centreline
+from ..scenario.road import centrelines
 from ..vehicle import DEFAULT_DT, Vehicle
 from ._loop import CHANNELS, N_CH, Geometry, closed_loop, loop_scratch
 
@@ -49,8 +50,11 @@ def _default_car() -> Vehicle:
 def _held(rows) -> np.ndarray:
     """Knot lists of unequal length as one array, each row padded by holding its last
     knot (a profile held after its end)."""
-    k = max(len(r) for r in rows)
-    return np.array([list(r) + [r[-1]] * (k - len(r)) for r in rows], dtype=float)
+    lengths = np.fromiter(map(len, rows), dtype=np.int64, count=len(rows))
+    flat = np.fromiter(chain.from_iterable(rows), dtype=float, count=int(lengths.sum()))
+    starts = np.cumsum(lengths) - lengths
+    last = np.minimum(np.arange(lengths.max()), lengths[:, None] - 1)  # held after the end
+    return flat[starts[:, None] + last]
 
 
 def lead_of(scenarios, d_start) -> Lead:
@@ -104,7 +108,7 @@ def geometry_of(scenarios, set_speed) -> Geometry:
     sizes (in :func:`lead_of`'s order), its roads' curvature and centrelines, and the
     curve speed parameters under the drivers' ``set_speed`` (m/s)."""
     cars = [o for s in scenarios for o in s.vehicles()]
-    lines = [centreline(s.curvature_x, s.curvature) for s in scenarios]
+    s0, line_first, lines = centrelines([(s.curvature_x, s.curvature) for s in scenarios])
     cv = np.zeros((len(scenarios), T.CV_N))
     for b, s in enumerate(scenarios):
         c = s.curve_speed
@@ -112,16 +116,19 @@ def geometry_of(scenarios, set_speed) -> Geometry:
             set_speed[b], c.lateral_accel, c.decel)  # fmt: skip
         cv[b, T.CV_LEAD], cv[b, T.CV_WIDTH] = c.lead_time, s.host_width
         cv[b, T.CV_CURVED] = float(any(k != 0.0 for k in s.curvature))
+    curv_s = _held([s.curvature_x for s in scenarios])
+    curv_k = _held([s.curvature for s in scenarios])
     return Geometry(
         _held([o.lateral_t for o in cars]),
         _held([o.lateral_d for o in cars]),
         np.array([(o.width, o.length) for o in cars], dtype=float).reshape(-1, 2),
-        _held([s.curvature_x for s in scenarios]),
-        _held([s.curvature for s in scenarios]),
-        np.concatenate([line for _, line in lines]) if lines else np.zeros((0, 5)),
-        np.cumsum([0] + [line.shape[0] for _, line in lines]).astype(np.int64),
-        np.array([s0 for s0, _ in lines], dtype=float),
+        curv_s,
+        curv_k,
+        lines,
+        line_first,
+        s0,
         cv,
+        *T.bend_tables(cv, curv_s, curv_k),
     )
 
 
