@@ -205,7 +205,7 @@ def test_a_batch_of_roads_gives_each_road_its_own_samples():
 def test_the_samples_cosine_and_sine_are_the_headings(radius, tol):
     """Between the library's values every few samples, a sample's cosine and sine come
     by the angle sum from the one before: they stay those of its heading."""
-    s0, cl = centreline(*curvature_knots([Curve(10.0, 600.0, radius, 30.0)]))
+    _, cl = centreline(*curvature_knots([Curve(10.0, 600.0, radius, 30.0)]))
     assert cl.shape[0] > 3 * K.RESYNC
     np.testing.assert_allclose(cl[:, 3], np.cos(cl[:, 2]), rtol=0, atol=tol)
     np.testing.assert_allclose(cl[:, 4], np.sin(cl[:, 2]), rtol=0, atol=tol)
