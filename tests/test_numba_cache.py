@@ -3,6 +3,7 @@ of what they import, and nothing else."""
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 import stat
@@ -69,7 +70,7 @@ def test_a_process_says_once_that_it_compiles():
         event.unregister("numba:compile", notice)
     text = said.getvalue()
     assert text.count("\n") == 1 and "compiling the simulation kernels once" in text
-    assert numba.config.CACHE_DIR in text
+    assert _numba.cache_folder() in text
 
 
 def test_without_a_home_cache_the_fallback_is_private(tmp_path, monkeypatch):
@@ -92,3 +93,23 @@ def test_without_a_home_cache_the_fallback_is_private(tmp_path, monkeypatch):
     planted.symlink_to(elsewhere)
     got = _numba._fallback()
     assert elsewhere not in got.parents and planted not in got.parents and _numba._private(got)
+
+
+def test_the_cache_folder_is_the_packages_alone(tmp_path):
+    """Importing fuzzyacc leaves numba's settings as numba read them: the package's
+    kernels cache in its own folder, a kernel of the user's where numba puts it."""
+    import numba
+
+    from fuzzyacc.scenario import _road
+
+    assert numba.config.CACHE_DIR == os.environ.get("NUMBA_CACHE_DIR", "")
+    assert _road.plan_view._cache.cache_path.startswith(_numba.cache_folder())
+    (tmp_path / "mine.py").write_text(
+        "import numba\n@numba.njit(cache=True)\ndef f(x):\n    return x + 1\n"
+    )
+    spec = importlib.util.spec_from_file_location("mine", tmp_path / "mine.py")
+    mine = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mine)
+    assert mine.f(1) == 2
+    assert not mine.f._cache.cache_path.startswith(_numba.cache_folder())
+    assert list((tmp_path / "__pycache__").glob("mine.f-*.nbi"))  # numba's own place

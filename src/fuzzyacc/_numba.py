@@ -9,6 +9,10 @@ directly or not: a change to any of them starts a fresh cache, while a change to
 rest (the controllers' Python side, the scenarios, the command line, the metrics, the
 reports, which hand kernels arrays at run time and are no part of their machine code)
 keeps the compiled kernels.
+
+The folder is fuzzyacc's alone: a cache locator of its own claims the package's source
+files and no others, so numba's settings are left as they were and another library's
+kernels (or the user's) cache where numba would put them.
 """
 
 from __future__ import annotations
@@ -20,8 +24,7 @@ import stat
 import tempfile
 from pathlib import Path
 
-import numba
-from numba.core import event
+from numba.core import caching, event
 
 _RELATIVE = re.compile(r"^\s*from (\.+)([\w.]*) import (.+)$", re.M)
 #: a module that compiles kernels: numba's decorators, called as ``nb.njit``/``numba.jit``
@@ -113,13 +116,47 @@ def _fallback() -> Path:
     return Path(tempfile.mkdtemp(prefix="fuzzyacc-numba-"))
 
 
+_ROOT = Path(__file__).parent.resolve()
+_FOLDER: str | None = None  # where this process caches the package's kernels
+
+
+def cache_folder() -> str:
+    """The folder this process caches fuzzyacc's kernels in."""
+    return _FOLDER or str(_cache_dir())
+
+
+class KernelCacheLocator(caching.UserProvidedCacheLocator):
+    """numba's locator of a cache folder given by the user, for the package's own
+    source files only and pointing at :func:`cache_folder`; for any other file it
+    declines, and numba's own locators follow."""
+
+    def __init__(self, py_func, py_file):
+        self._py_file = py_file
+        self._lineno = py_func.__code__.co_firstlineno
+        self._cache_path = os.path.join(cache_folder(), self.get_suitable_cache_subpath(py_file))
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if _ROOT not in Path(py_file).resolve().parents:
+            return None
+        # the source-file locators' check (the file exists, the folder is writable)
+        return super(caching.UserProvidedCacheLocator, cls).from_function(py_func, py_file)
+
+
 def configure() -> None:
+    """Choose the kernels' cache folder and put the package's locator first among
+    numba's (where ``NUMBA_CACHE_LOCATOR_CLASSES`` names the locators instead, numba
+    uses those)."""
+    global _FOLDER
     target = _cache_dir()
     try:
         target.mkdir(parents=True, exist_ok=True)
     except OSError:  # no home cache: never a folder others can write
         target = _fallback()
-    numba.config.CACHE_DIR = str(target)
+    _FOLDER = str(target)
+    locators = caching.CacheImpl._locator_classes
+    if KernelCacheLocator not in locators:
+        locators.insert(0, KernelCacheLocator)
 
 
 class CompileNotice(event.Listener):
@@ -140,7 +177,7 @@ class CompileNotice(event.Listener):
         try:
             print(f"fuzzyacc: compiling the simulation kernels once (a few minutes on a "
                   f"fresh install or after an update; `fuzzyacc warmup` does it ahead), "
-                  f"cached in {numba.config.CACHE_DIR}", file=self.stream or sys.stderr,
+                  f"cached in {cache_folder()}", file=self.stream or sys.stderr,
                   flush=True)  # fmt: skip
         except (OSError, ValueError):  # a closed or broken stream
             pass

@@ -8,8 +8,7 @@ import time
 
 
 def cmd_warmup(args) -> None:
-    import numba
-
+    from .._numba import cache_folder
     from ..fuzzy.io import builtin_engine
     from ..scenario.library import resolve
     from ..sim.closed_loop import PARALLEL_FROM, simulate
@@ -25,7 +24,7 @@ def cmd_warmup(args) -> None:
     for rows in (1, 10_000):  # the engine alone, serial and parallel
         engine.evaluate({v.name: [0.0] * rows for v in engine.inputs})
     print(f"kernels ready in {time.perf_counter() - start:.1f} s, cached in "
-          f"{numba.config.CACHE_DIR}")  # fmt: skip
+          f"{cache_folder()}")  # fmt: skip
 
 
 def add(sub) -> None:
