@@ -42,6 +42,19 @@ def test_a_kernel_its_imports_and_theirs_count_the_rest_does_not(tmp_path):
     assert _source_hash(tmp_path) != before  # imported, at one remove, by a kernel
 
 
+def test_a_module_compiling_with_the_packages_decorators_counts(tmp_path):
+    """A module whose kernels are declared with ``_numeric``'s decorators compiles
+    kernels, whatever its import looks like, and so do the modules it imports."""
+    (tmp_path / "__init__.py").write_text("")
+    (tmp_path / "_numeric.py").write_text("import numba as nb\nkernel = nb.njit()\n")
+    (tmp_path / "_k.py").write_text("from ._numeric import (\n    kernel,\n)\nfrom .a import X\n")
+    (tmp_path / "_m.py").write_text("from ._numeric import TINY, inline\n")
+    (tmp_path / "a.py").write_text("X = 1\n")
+    (tmp_path / "b.py").write_text("from ._numeric import TINY\n")  # a constant only
+    names = {p.relative_to(tmp_path.resolve()).as_posix() for p in kernel_sources(tmp_path)}
+    assert names == {"_numeric.py", "_k.py", "_m.py", "a.py"}
+
+
 def test_the_package_kernels_are_covered():
     root = Path(__import__("fuzzyacc").__file__).parent.resolve()
     names = {p.relative_to(root).as_posix() for p in kernel_sources(root)}

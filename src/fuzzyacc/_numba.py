@@ -28,10 +28,12 @@ from numba.core import caching, event
 
 _RELATIVE = re.compile(r"^\s*from (\.+)([\w.]*) import (.+)$", re.M)
 #: a module that compiles kernels: numba's decorators, called as ``nb.njit``/``numba.jit``
-#: or imported by name
+#: or imported by name, or the package's own (:mod:`._numeric`'s ``jit``, ``kernel``,
+#: ``inline``)
 _KERNEL = re.compile(
     r"\b(?:nb|numba)\.(?:njit|jit|vectorize|guvectorize|cfunc|stencil)\b"
-    r"|^\s*from numba import .*\b(?:njit|jit|vectorize|cfunc)\b",
+    r"|^\s*from numba import .*\b(?:njit|jit|vectorize|cfunc)\b"
+    r"|^\s*from \.+_numeric import (?:\([^)]*|[^\n]*)\b(?:jit|kernel|inline)\b",
     re.M,
 )
 

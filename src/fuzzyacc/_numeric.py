@@ -1,4 +1,5 @@
-"""Numerical helpers shared by the compiled kernels of every layer."""
+"""Numerical helpers shared by the compiled kernels of every layer, and the one set of
+jit decorators they are all compiled with."""
 
 from __future__ import annotations
 
@@ -21,7 +22,27 @@ def prange_only() -> dict:
     return {"prange": True} | dict.fromkeys(off, False)
 
 
-@nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+#: the options every kernel of the package is compiled with: cached on disk (in
+#: :mod:`._numba`'s folder), run without the GIL, and numpy's error model (a division
+#: by zero gives inf or NaN, as numpy does, not an exception)
+KERNEL_OPTIONS = {"cache": True, "nogil": True, "error_model": "numpy"}
+
+
+def jit(**extra):
+    """numba's ``njit`` with :data:`KERNEL_OPTIONS` and ``extra`` (the one place the
+    package's kernels are declared: the loops' runtime and alias settings, parallel)."""
+    return nb.njit(**KERNEL_OPTIONS, **extra)
+
+
+#: a kernel called from Python or from other kernels
+kernel = jit()
+#: a kernel inlined into its callers at numba's level: no call boundary in the inner
+#: loops, and no reference counted per array passed (a call would count one for each
+#: of the plant's tables on every step)
+inline = jit(inline="always")
+
+
+@inline
 def flushed(x):
     """``x``, or 0 where it is subnormal. A first-order lag or a fade decaying to 0 ends in
     subnormal numbers that stop decaying (the step rounds to no change) and stay, and

@@ -14,16 +14,10 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
-from .._numeric import flushed
+from .._numeric import flushed, inline, kernel
 from ..fuzzy._kernels import fast_eval_serial
-
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-# inlined at numba level: passing arrays through a call costs a reference count per
-# array, per call
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # ACC state, per row: the two PIDs (integral, filtered measurement, its rate, primed),
 # then the switch, hold, transfer and lead-tracking state; E1..GAINED carry values from
@@ -139,7 +133,7 @@ R_VSET, R_D0, R_H, R_CVR, R_CA, R_HMIN, R_HMAX, R_N = range(8)
 CC, FC = 0, 1
 
 
-@_inline
+@inline
 def pid_rate(A, b, c, meas, dt, alpha):
     """The filtered measurement and its rate this step would give the PID whose state
     starts at column ``c`` of row ``b``, the state left as it is."""
@@ -149,7 +143,7 @@ def pid_rate(A, b, c, meas, dt, alpha):
     return filt, ((filt - prev) / dt if primed else 0.0)
 
 
-@_inline
+@inline
 def pid_measure(A, b, c, meas, dt, alpha):
     """The measurement half of a PID step: the filtered measurement and its rate, which
     the gains do not touch, stored. Returns the rate."""
@@ -160,7 +154,7 @@ def pid_measure(A, b, c, meas, dt, alpha):
     return rate
 
 
-@_inline
+@inline
 def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, gate):
     """One step of the PID whose state starts at column ``c`` of row ``b``: derivative
     on the filtered measurement, integral separation (the integral acts while ``gate``,
@@ -175,7 +169,7 @@ def pid_update(A, b, c, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, ga
     return min(max(p_and_d + A[b, c], umin), umax)
 
 
-@_inline
+@inline
 def pid_lowest(A, b, c, error, rate, Kc, k, dt):
     """The lowest output :func:`pid_update` can give this step with controller ``k``'s
     gains anywhere in their range (``KC_GLO..KC_GHI``, finite), for the ``rate`` of
@@ -191,7 +185,7 @@ def pid_lowest(A, b, c, error, rate, Kc, k, dt):
     return min(max(p - d + integral, Kc[k, KC_UMIN]), Kc[k, KC_UMAX])
 
 
-@_inline
+@inline
 def safe_distance_row(R, b, v, vr, a):
     """``d0 + h v`` with ``h = h0 - c_vr Vr - c_a a`` clipped to [h_min, h_max] (m)."""
     h = R[b, R_H] - R[b, R_CVR] * vr - R[b, R_CA] * a
@@ -199,7 +193,7 @@ def safe_distance_row(R, b, v, vr, a):
     return R[b, R_D0] + h * v
 
 
-@_inline
+@inline
 def jerk_step(v, dt, jlo, jhi, vlo, vhi):
     """Largest change of the command in one step (m/s²) under the jerk limit."""
     if math.isinf(jlo) and math.isinf(jhi):
@@ -211,7 +205,7 @@ def jerk_step(v, dt, jlo, jhi, vlo, vhi):
     return (jlo + (jhi - jlo) * (v - vlo) / (vhi - vlo)) * dt
 
 
-@_inline
+@inline
 def saturate(a, prev, v, G):
     """The profile's bounds, then its jerk limit relative to ``prev``."""
     a = min(max(a, G[G_AMIN]), G[G_AMAX])
@@ -219,7 +213,7 @@ def saturate(a, prev, v, G):
     return min(max(a, prev - step), prev + step)
 
 
-@_inline
+@inline
 def closing_need(rng, vr, d0):
     """``-Vr² / (2 (d - d0))`` while closing in (m/s²): the constant acceleration that
     brings the closing speed to zero as the gap reaches the standstill gap ``d0``; 0 when
@@ -232,7 +226,7 @@ def closing_need(rng, vr, d0):
     return -vr * vr / (2.0 * room)
 
 
-@_inline
+@inline
 def meeting_need(closing, lead_speed, room, brake):
     """Behind a lead at ``lead_speed`` braking at ``brake`` (m/s², >= 0), closed in on at
     ``closing`` (m/s) with ``room`` m to spare: where the speeds would meet before the
@@ -244,7 +238,7 @@ def meeting_need(closing, lead_speed, room, brake):
     return math.nan
 
 
-@_inline
+@inline
 def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from, horizon):
     """Behind a lead braking at ``b = -lead_acc`` (m/s²), the least constant
     acceleration (m/s², < 0) that keeps the host off the standstill gap ``d0`` behind
@@ -268,7 +262,7 @@ def stopping_need(rng, v, lead_speed, lead_acc, d0, braking_from, horizon):
     return -v * v / (2.0 * room)
 
 
-@_inline
+@inline
 def _profile_distance(u, us, a_s, a1):
     """How far (m) the gap closes while the closing speed ``u`` falls to zero, braking at
     ``a1`` down to ``us``, then at a deceleration that falls linearly with the closing
@@ -282,7 +276,7 @@ def _profile_distance(u, us, a_s, a1):
     return soft + (u * u - w * w) / (2.0 * a1)
 
 
-@_inline
+@inline
 def planned_decel(v, v_end, room, v_soft, a_soft):
     """The deceleration (m/s², >= 0) to brake at now to come from ``v`` down to
     ``v_end`` (the speed of the vehicle ahead, which holds it) as the gap closes by
@@ -315,7 +309,7 @@ def planned_decel(v, v_end, room, v_soft, a_soft):
     return a_soft + (hi - a_soft) * u / us
 
 
-@_inline
+@inline
 def approach_plan(R, G, b, rng, v, lead_speed, lead_acc, planning):
     """The approach planner's need: the constant deceleration (m/s², >= 0) that ends
     the approach ``G_PLAN_MARGIN`` beyond where it should. Two plans, the harder wins:
@@ -345,7 +339,7 @@ def approach_plan(R, G, b, rng, v, lead_speed, lead_acc, planning):
     return need
 
 
-@_inline
+@inline
 def plan_step(A, R, G, b, rng, v, lead_speed, lead_acc, a_prev, gained):
     """The planner's command (m/s²) this step, or NaN where it is not in charge. It
     takes over from the PID when an approach from afar needs at least ``G_PLAN_ON``,
@@ -365,7 +359,7 @@ def plan_step(A, R, G, b, rng, v, lead_speed, lead_acc, a_prev, gained):
     return a_plan
 
 
-@_inline
+@inline
 def scheduled_gain(Kc, c, k, dk, fuzzy):
     """Gain ``k`` (0: Kp, 1: Ki, 2: Kd) of controller ``c``: ``K0 + scale dK`` clipped
     to its limits; the base gain when not ``fuzzy``."""
@@ -373,20 +367,20 @@ def scheduled_gain(Kc, c, k, dk, fuzzy):
     return min(max(g, Kc[c, KC_KMIN + k]), Kc[c, KC_KMAX + k])
 
 
-@_inline
+@inline
 def _to_universe(Kc, c, k, x):
     """Input ``k`` (0 or 1) of controller ``c`` scaled onto its universe, clipped."""
     lo = Kc[c, KC_RANGE + 2 * k]
     return min(max(x * Kc[c, KC_S1 + k], lo), Kc[c, KC_RANGE + 2 * k + 1])
 
 
-@_inline
+@inline
 def fc_measurement(G, e2, rng):
     """What the FC's derivative differentiates: ``-E2``, or ``-d`` with ``G_FC_RANGE``."""
     return -rng if G[G_FC_RANGE] > 0.5 else -e2
 
 
-@_inline
+@inline
 def prepare(A, R, G, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     """First half of a step for row ``b``: errors, safe distance, and the fuzzy inputs
     (row ``j`` of ``xcc``, ``xfc``) on the engines' universes."""
@@ -414,7 +408,7 @@ def prepare(A, R, G, Kc, b, rng, range_rate, v, a, xcc, xfc, j):
     xfc[j, 1] = _to_universe(Kc, FC, 1, vr)
 
 
-@_inline
+@inline
 def _controller(A, Kc, G, b, c, col, error, meas, dk, j, gate):
     fuzzy = G[G_FUZZY] > 0.5
     kp = scheduled_gain(Kc, c, 0, dk[j, 0], fuzzy)
@@ -438,7 +432,7 @@ def _controller(A, Kc, G, b, c, col, error, meas, dk, j, gate):
     )
 
 
-@_inline
+@inline
 def finish_fc(A, R, G, Kc, b, v, dkfc, j):
     """Second half of a step for row ``b``, the following side: the FC's command after
     the transfer and the kinematic floor (kept in ``A_AFC`` for :func:`finish_cc`), the
@@ -524,7 +518,7 @@ def finish_fc(A, R, G, Kc, b, v, dkfc, j):
     A[b, A_V_PREV] = v
 
 
-@_inline
+@inline
 def cc_needed(A, G, Kc, b, v):
     """Whether the CC's exact command can decide this step. With a target the FC is in
     charge wherever its command is at or below the CC's; where it is below even the
@@ -538,7 +532,7 @@ def cc_needed(A, G, Kc, b, v):
     return not A[b, A_AFC] < lowest + flushed(A[b, A_CC_OFF] * G[G_FADE]) - BOUND_MARGIN
 
 
-@_inline
+@inline
 def finish_cc(A, G, Kc, b, v, dkcc, j, exact):
     """Second half of a step for row ``b``, the cruise side and the switch: the desired
     acceleration (m/s²). ``exact`` False where :func:`cc_needed` found the FC in charge
@@ -576,7 +570,7 @@ def finish_cc(A, G, Kc, b, v, dkcc, j, exact):
     return command
 
 
-@_inline
+@inline
 def table_lookup(table, Kc, c, x, out, j):
     """Bilinear interpolation of controller ``c``'s gain table (points per axis over its
     input universes, three outputs) at row ``j`` of ``x``, into row ``j`` of ``out``."""
@@ -596,7 +590,7 @@ def table_lookup(table, Kc, c, x, out, j):
         )
 
 
-@_inline
+@inline
 def track(A, G, b, rng, rate):
     """The target track: a target the radar loses (a dropout, a moment out of view) is
     held, its range extrapolated with its last range rate, for up to ``G_TRACK_HOLD`` s,
@@ -613,7 +607,7 @@ def track(A, G, b, rng, rate):
     return NO_TRACK, 0.0
 
 
-@_inline
+@inline
 def step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table, fc_table,
               lo, hi, rng, rate, v, a, xcc, xfc, dkcc, dkfc, out):  # fmt: skip
     """One control step of rows ``lo..hi``; inputs and ``out`` indexed from 0 at ``lo``.
@@ -659,7 +653,7 @@ def step_rows(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_ta
         out[j] = finish_cc(A, G, Kc, b, v[j], dkcc, j, A[b, A_SLOT] >= 0.0)
 
 
-@_fn
+@kernel
 def step_batch(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_table, fc_table,
                rng, rate, v, a, out):  # fmt: skip
     """One control step of the whole batch, from Python: :func:`step_rows` with its work
@@ -670,14 +664,14 @@ def step_batch(A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax, cc_t
               0, b, rng, rate, v, a, xcc, xfc, dkcc, dkfc, out)  # fmt: skip
 
 
-@_inline
+@inline
 def scratch(rows: int):
     """Work arrays of :func:`step_rows` for ``rows`` rows."""
     return (np.zeros((rows, 2)), np.zeros((rows, 2)), np.zeros((rows, 3)), np.zeros((rows, 3)))
 
 
 # -- batch entry points for the Python classes (the same per-row code) ------------------
-@_fn
+@kernel
 def pid_batch(st, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, out):
     for b in range(st.shape[0]):
         out[b] = pid_update(
@@ -698,33 +692,33 @@ def pid_batch(st, error, meas, kp, ki, kd, dt, alpha, umin, umax, band, out):
         )
 
 
-@_fn
+@kernel
 def safe_distance_batch(R, v, vr, a, out):
     for b in range(R.shape[0]):
         out[b] = safe_distance_row(R, b, v[b], vr[b], a[b])
 
 
-@_fn
+@kernel
 def saturate_batch(a, prev, v, G, out):
     for b in range(a.shape[0]):
         out[b] = saturate(a[b], prev[b], v[b], G)
 
 
-@_fn
+@kernel
 def jerk_limit_batch(v, jlo, jhi, vlo, vhi, out):
     """The jerk limit (m/s³) at each speed of ``v`` (m/s): :func:`jerk_step` over 1 s."""
     for k in range(v.shape[0]):
         out[k] = jerk_step(v[k], 1.0, jlo, jhi, vlo, vhi)
 
 
-@_fn
+@kernel
 def universe_batch(Kc, c, x1, x2, out):
     for b in range(x1.shape[0]):
         out[b, 0] = _to_universe(Kc, c, 0, x1[b])
         out[b, 1] = _to_universe(Kc, c, 1, x2[b])
 
 
-@_fn
+@kernel
 def gains_batch(Kc, c, dk, fuzzy, out):
     for b in range(dk.shape[0]):
         for k in range(3):

@@ -16,13 +16,12 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+from .._numeric import inline
 
 
-@_inline
+@inline
 def tracked(previous, report, weight, continued):
     """A track's filtered lateral offset (m) after ``report``: the report itself for a
     new track, else the exponential filter with ``weight`` (0..1] on the new report."""
@@ -31,7 +30,7 @@ def tracked(previous, report, weight, continued):
     return previous + weight * (report - previous)
 
 
-@_inline
+@inline
 def in_path(offset, held, half_width, keep):
     """Whether a track at filtered lateral ``offset`` (m) from the predicted path is in
     path: within ``half_width``, or within ``half_width + keep`` for the target held."""
@@ -45,7 +44,7 @@ def in_path(offset, held, half_width, keep):
 CV_SET_SPEED, CV_LATERAL, CV_DECEL, CV_LEAD, CV_CURVED, CV_WIDTH, CV_N = range(7)
 
 
-@_inline
+@inline
 def curve_speed(cv, b, xs, allow, first_least, x, v, kappa_here, k0):
     """The set speed (m/s) the bends of row ``b``'s road allow a host at station ``x``
     (m) driving at ``v``: the driver's, or less where a bend's radius at the allowed

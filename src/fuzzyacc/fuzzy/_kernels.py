@@ -22,7 +22,7 @@ import types
 import numba as nb
 import numpy as np
 
-from .._numeric import prange_only
+from .._numeric import inline, jit, kernel, prange_only
 
 # codes shared with engine.py
 CENTROID, BISECTOR, MOM, SOM, LOM, WAVG, WSUM = range(7)
@@ -31,12 +31,8 @@ AGG_MAX, AGG_SUM = 0, 1
 AND_MIN, AND_PROD, OR_MAX, OR_PROBOR = range(4)
 H_NOT, H_VERY, H_SOMEWHAT, H_EXTREMELY, H_SELDOM, H_ANY = range(6)
 
-_jit = nb.njit(cache=True, nogil=True, error_model="numpy")
-# small helpers are inlined at numba level: no call boundary in the inner loops
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
-
-@_inline
+@inline
 def _insertion_sort(v, n):
     for i in range(1, n):
         key = v[i]
@@ -47,7 +43,7 @@ def _insertion_sort(v, n):
         v[j + 1] = key
 
 
-@_inline
+@inline
 def _add_root(cand, nc, a1, b1, a2, b2, lo, hi):
     """Append the crossing of lines (a1, b1) and (a2, b2) if it lies inside (lo, hi)."""
     da = a1 - a2
@@ -59,7 +55,7 @@ def _add_root(cand, nc, a1, b1, a2, b2, lo, hi):
     return nc
 
 
-@_inline
+@inline
 def _piece(x, h, a, b, impl):
     y = a * x + b
     if impl == IMPL_MIN:
@@ -67,7 +63,7 @@ def _piece(x, h, a, b, impl):
     return h * y
 
 
-@_inline
+@inline
 def envelope(lev, trm, o, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph, pa, pb, ex, ef):
     """Write the aggregated set of ``m`` activated pieces as a polyline into ``ex, ef``.
 
@@ -148,7 +144,7 @@ def envelope(lev, trm, o, m, bp, nbp, la, lb, act, aidx, an, impl, agg, cand, ph
     return n
 
 
-@_inline
+@inline
 def polyline_defuzzify(ex, ef, n, method):
     """Centroid, bisector or mean/smallest/largest of maximum of a polyline, exactly."""
     if method == CENTROID or method == BISECTOR:
@@ -239,10 +235,10 @@ def _pl_defuzzify_batch(levels, trm, bp, la, lb, act, aidx, an, impl, agg, metho
     return out
 
 
-pl_defuzzify_batch = _jit(_pl_defuzzify_batch)
+pl_defuzzify_batch = kernel(_pl_defuzzify_batch)
 
 
-@_inline
+@inline
 def pl_membership(x, xs, ys, g, n, left, right):
     """Value at ``x`` of the piecewise-linear term in row ``g`` of ``xs, ys``.
 
@@ -268,7 +264,7 @@ def pl_membership(x, xs, ys, g, n, left, right):
     return best
 
 
-@_inline
+@inline
 def apply_hedge(y, code):
     if code == H_NOT:
         return 1.0 - y
@@ -285,7 +281,7 @@ def apply_hedge(y, code):
     return y
 
 
-@_inline
+@inline
 def _hedged(y, hedges, r, p):
     if hedges[r, p, 0] < 0:  # hedges are packed from the front: none here
         return y
@@ -296,7 +292,7 @@ def _hedged(y, hedges, r, p):
     return y
 
 
-@_inline
+@inline
 def _segment(u0, f0, u1, f1):
     """Twice the area and six times the first moment of the straight segment
     (u0, f0)-(u1, f1): scaled so that no division is left in the sums."""
@@ -304,7 +300,7 @@ def _segment(u0, f0, u1, f1):
     return du * (f0 + f1), du * (f0 * (2.0 * u0 + u1) + f1 * (u0 + 2.0 * u1))
 
 
-@_inline
+@inline
 def _cell(h0, h1):
     """Twice the area and six times the first moment about u = 1/2, over u in [0, 1],
     of max(min(h0, 1 - u), min(h1, u)): the aggregate between two neighbouring peaks of a
@@ -334,7 +330,7 @@ def _cell(h0, h1):
     return area, -moment if mirror else moment
 
 
-@_inline
+@inline
 def _grid_rows(x, lo, hi, clamp, in_lo, in_hi, g_peaks, g_n, g_stride, g_start, g_rules,
                q_peaks, q_n, q_pos, r_conn, r_weight, cr_start, c_out, c_term, defaults, out,
                todo):  # fmt: skip
@@ -421,26 +417,26 @@ def _grid_rows(x, lo, hi, clamp, in_lo, in_hi, g_peaks, g_n, g_stride, g_start, 
 # Passing 41 arrays from Python costs about 0.1 µs each in unboxing; three buffers and
 # their layout cost a tenth of that, and the views are rebuilt here. The order and kind
 # of each array are those of :data:`._plan.FIELDS` (a test checks the round trip).
-@_inline
+@inline
 def _view1(buf, meta, k):
     o = meta[k, 0]
     return buf[o : o + meta[k, 1]]
 
 
-@_inline
+@inline
 def _view2(buf, meta, k):
     o = meta[k, 0]
     return buf[o : o + meta[k, 1] * meta[k, 2]].reshape((meta[k, 1], meta[k, 2]))
 
 
-@_inline
+@inline
 def _view3(buf, meta, k):
     o = meta[k, 0]
     n = meta[k, 1] * meta[k, 2] * meta[k, 3]
     return buf[o : o + n].reshape((meta[k, 1], meta[k, 2], meta[k, 3]))
 
 
-@_inline
+@inline
 def unpack(fb, ib, bb, meta):
     """The plan's arrays, in the order of :data:`._plan.FIELDS`, as views of
     the packed buffers."""
@@ -489,7 +485,7 @@ def unpack(fb, ib, bb, meta):
     )
 
 
-@_inline
+@inline
 def unpack_grid(fb, ib, bb, meta):
     """The fields the grid path reads (a few of :func:`unpack`'s): views cost a little
     each, the grid path should not pay for the general one's."""
@@ -515,7 +511,7 @@ def unpack_grid(fb, ib, bb, meta):
     )
 
 
-@_inline
+@inline
 def _general_rows(x, lo, hi, todo, fb, ib, bb, meta, cmax, out):
     """The general path for the rows ``lo:hi`` marked in ``todo``; returns how many of
     them have a non-finite input."""
@@ -730,7 +726,5 @@ def _renamed(func, name):
 
 # with numba's runtime even when called from a kernel built without (the closed loop's):
 # it allocates its work arrays; a flag left unset would be inherited from the caller
-fast_eval_serial = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=True)(_fast_eval)
-fast_eval_parallel = nb.njit(cache=True, nogil=True, parallel=prange_only(), error_model="numpy")(
-    _renamed(_fast_eval, "_fast_eval_parallel")
-)
+fast_eval_serial = jit(_nrt=True)(_fast_eval)
+fast_eval_parallel = jit(parallel=prange_only())(_renamed(_fast_eval, "_fast_eval_parallel"))

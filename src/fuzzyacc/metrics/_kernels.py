@@ -17,12 +17,9 @@ import math
 import numba as nb
 import numpy as np
 
-from .._numeric import prange_only
+from .._numeric import inline, jit, kernel, prange_only
 from ..control._kernels import jerk_step, meeting_need
 from ..units import KMH
-
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # the constants of the definitions (``C``), in order
 (C_ACCEL_HALF, C_DECEL_HALF, C_LEAD_HALF, C_BAND_KMH, C_MOVING, C_SHORT_GAP, C_MIN_GAP,
@@ -99,7 +96,7 @@ F = {name: k for k, name in enumerate(FIGURES)}
 F_N = len(FIGURES)
 
 
-@_inline
+@inline
 def window_rate(t, x, i, first, last, half):
     """``x``'s change over the window ``i - half .. i + half`` (cut to ``first..last``)
     over the window's time."""
@@ -108,20 +105,20 @@ def window_rate(t, x, i, first, last, half):
     return (x[hi] - x[lo]) / (t[hi] - t[lo])
 
 
-@_inline
+@inline
 def smooth(t, x, n, half, out):
     """:func:`window_rate` at every sample of a run of ``n`` (zeros under two)."""
     for i in range(n):
         out[i] = window_rate(t, x, i, 0, n - 1, half) if n >= 2 else 0.0
 
 
-@_fn
+@kernel
 def smooth_batch(t, x, n, half, out):
     for b in range(x.shape[0]):
         smooth(t, x[b], n[b], half, out[b])
 
 
-@_inline
+@inline
 def _nan_to_num(x):
     if math.isnan(x):
         return 0.0
@@ -130,13 +127,13 @@ def _nan_to_num(x):
     return x
 
 
-@_inline
+@inline
 def _ids(gap, vl, lead_id, i):
     present = math.isfinite(gap[i]) and math.isfinite(vl[i])
     return int(lead_id[i]) if present else -1
 
 
-@_inline
+@inline
 def _deceleration(v, vl, gap, braking):
     """The least constant deceleration keeping the host off the vehicle ahead: coming
     down to its speed before it stops, or else stopping behind where it stops
@@ -151,7 +148,7 @@ def _deceleration(v, vl, gap, braking):
     return 0.0
 
 
-@_inline
+@inline
 def _need(t, v, a_des, gap, vl, lead_id, n, avail, C, need, late):
     """The required deceleration of each sample (:mod:`.safety`): closing in, or
     stopping behind a braking lead, its braking read per stretch with one vehicle; and
@@ -180,7 +177,7 @@ def _need(t, v, a_des, gap, vl, lead_id, n, avail, C, need, late):
         late[i] = late_need(v[i], vl[i], gap[i], braking, a_des[i], avail[i], jerk)
 
 
-@_inline
+@inline
 def late_need(v, vl, gap, braking, a_des, avail, jerk):
     """The required deceleration (m/s²) of a host at ``v`` (m/s) ``gap`` m behind a
     vehicle at ``vl`` braking at ``braking`` (m/s², >= 0) once its command has ramped
@@ -193,13 +190,13 @@ def late_need(v, vl, gap, braking, a_des, avail, jerk):
     return _deceleration(v, vl, gap - (v - vl) * lost, braking)
 
 
-@_inline
+@inline
 def _at(x, i):
     """Sample ``i`` of ``x``: one value for the whole run (length 1) or one a sample."""
     return x[i] if x.shape[0] > 1 else x[0]
 
 
-@_inline
+@inline
 def _until_contact(gap, n):
     """How many of a run's ``n`` samples it has: up to and including its contact with
     the vehicle ahead, where it ends (the simulation holds the record from then on)."""
@@ -209,7 +206,7 @@ def _until_contact(gap, n):
     return n
 
 
-@_inline
+@inline
 def _row(t, v, a_des, gap, d_safe, vl, lead_id, n, vset, avail, C, out, need, request):
     n = _until_contact(gap, n)
     a = np.empty(n)
@@ -348,5 +345,4 @@ def _figures(t, X, cols, n, vset, avail, C, out, need, request):
              x[:, cols[5]], n[b], vset[b], avail[b], C, out[b], need[b], request[b])  # fmt: skip
 
 
-figures_batch = nb.njit(cache=True, nogil=True, error_model="numpy",
-                        parallel=prange_only())(_figures)  # fmt: skip
+figures_batch = jit(parallel=prange_only())(_figures)

@@ -5,16 +5,14 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
+
+from .._numeric import inline, kernel
 
 NO_TARGET = -1.0
 
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
-
-@_inline
+@inline
 def knot_at(xs, b, x, k):
     """Index of row ``b``'s last knot at or before ``x`` (0 before the first), searched
     from ``k`` (the answer of the step before: along a run ``x`` only grows)."""
@@ -26,7 +24,7 @@ def knot_at(xs, b, x, k):
     return k
 
 
-@_inline
+@inline
 def lead_state(times, speeds, travelled, b, t, k):
     """Distance travelled since t = 0 (m) and speed (m/s) of row ``b``'s lead at ``t``,
     exact for its piecewise-linear profile (held after the last knot), and the index of
@@ -42,7 +40,7 @@ def lead_state(times, speeds, travelled, b, t, k):
     return travelled[b, k] + v0 * dt + 0.5 * slope * dt * dt, v0 + slope * dt, k
 
 
-@_inline
+@inline
 def radar_row(gap, relative_speed, present, max_range):
     """Range (m) and range rate (m/s) of a target in lane within range; (-1, 0) for none.
     A target the host has run into is at range 0."""
@@ -51,13 +49,13 @@ def radar_row(gap, relative_speed, present, max_range):
     return NO_TARGET, 0.0
 
 
-@_fn
+@kernel
 def lead_batch(times, speeds, travelled, t, dist, speed):
     for b in range(times.shape[0]):
         dist[b], speed[b], _ = lead_state(times, speeds, travelled, b, t, 0)
 
 
-@_fn
+@kernel
 def radar_batch(gap, relative_speed, present, max_range, rng, rate):
     for b in range(gap.shape[0]):
         rng[b], rate[b] = radar_row(gap[b], relative_speed[b], present[b], max_range)
@@ -77,7 +75,7 @@ def radar_batch(gap, relative_speed, present, max_range, rng, rate):
 PATH_LANE, PATH_YAW_RATE = 0.0, 1.0
 
 
-@_inline
+@inline
 def in_view(rng, dx, dy, Rd, b):
     """Whether row ``b``'s radar sees a point at range ``rng`` (m), ``dx`` ahead and
     ``dy`` left of it (m): within its range and its beam, or within its near-range
@@ -93,7 +91,7 @@ def in_view(rng, dx, dy, Rd, b):
 _U53 = 1.0 / 9007199254740992.0  # 2**-53
 
 
-@_inline
+@inline
 def _mix(z):
     """splitmix64's finaliser: a bijective scramble of a 64-bit word."""
     z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
@@ -101,7 +99,7 @@ def _mix(z):
     return z ^ (z >> np.uint64(31))
 
 
-@_inline
+@inline
 def uniform(seed, step, channel):
     """A uniform number in (0, 1) that depends only on ``(seed, step, channel)``: the
     noise of a run does not depend on its place in a batch or on the threads."""
@@ -111,7 +109,7 @@ def uniform(seed, step, channel):
     return (float(z >> np.uint64(11)) + 0.5) * _U53
 
 
-@_inline
+@inline
 def normal(seed, step, channel):
     """A standard normal number (Box-Muller on two of :func:`uniform`'s channels)."""
     u1 = uniform(seed, step, 2 * channel)
@@ -123,7 +121,7 @@ def normal(seed, step, channel):
 _REDRAW = 1 << 20
 
 
-@_inline
+@inline
 def normal_pair(seed, step, channel):
     """Two independent standard normal numbers, by Marsaglia's polar method on two of
     :func:`uniform`'s channels (``2 channel`` and the next, as :func:`normal`'s), drawn
@@ -141,7 +139,7 @@ def normal_pair(seed, step, channel):
         c += _REDRAW
 
 
-@_inline
+@inline
 def sensed(rng, rate, Rd, b, step):
     """What the radar reports of a true range and range rate (m, m/s): gone with
     probability ``RD_DROPOUT``, else with Gaussian noise of the given standard deviations
@@ -158,7 +156,7 @@ def sensed(rng, rate, Rd, b, step):
     return rng, rate
 
 
-@_inline
+@inline
 def linear_at(xs, gs, b, x, k):
     """Row ``b``'s piecewise-linear function (knots ``xs``, values ``gs``, held beyond
     them) at ``x``, and the knot index to start from next: the road's grade (rise over

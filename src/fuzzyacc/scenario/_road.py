@@ -9,7 +9,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .._numeric import prange_only
+from .._numeric import inline, jit, kernel, prange_only
 
 #: the spacing of the centreline samples (m): the cubic interpolation between them is
 #: exact to about ``SAMPLE_M**4 * kappa**3 / 384`` (1e-7 m at 125 m radius)
@@ -25,11 +25,8 @@ RESYNC = 32
 _GL_X = (0.5 - 0.5 * math.sqrt(0.6), 0.5, 0.5 + 0.5 * math.sqrt(0.6))
 _GL_W = (5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0)
 
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
-
-@_inline
+@inline
 def cos_sin(d):
     """Cosine and sine of ``d`` (rad): by their series up to :data:`SERIES_ANGLE` (the
     small turns of the geometry and of a radar's bearing noise: no call to a
@@ -42,7 +39,7 @@ def cos_sin(d):
     return c, sn
 
 
-@_inline
+@inline
 def _heading(xs, ks, theta, half_slope, k, s):
     """Heading (rad) at station ``s`` within the curvature segment from knot ``k``
     (heading ``theta[k]`` there, half the curvature's slope ``half_slope[k]``; the last
@@ -53,7 +50,7 @@ def _heading(xs, ks, theta, half_slope, k, s):
     return theta[k] + ds * (ks[k] + half_slope[k] * ds)
 
 
-@_fn
+@kernel
 def plan_view(xs, ks, s0, out):
     """Fill ``out`` (n, 5) with the reference line's samples every :data:`SAMPLE_M` from
     station ``s0`` (a knot): x, y (m), heading (rad), its cosine and sine. The heading
@@ -112,12 +109,10 @@ def _plan_views(xs, ks, knot_first, s0, first, out):
             plan_view(xs[lo:hi], ks[lo:hi], s0[r], out[first[r] : first[r + 1]])
 
 
-plan_views = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=prange_only())(
-    _plan_views
-)
+plan_views = jit(parallel=prange_only())(_plan_views)
 
 
-@_inline
+@inline
 def centre_at(cl, lo, hi, s0, s):
     """Position (m), unit tangent and curvature (1/m) of the reference line at station
     ``s`` from the row's samples ``cl[lo:hi]`` (x, y, heading, its cosine and sine,
@@ -151,7 +146,7 @@ def centre_at(cl, lo, hi, s0, s):
     return x, y, tx, ty, turn / SAMPLE_M
 
 
-@_inline
+@inline
 def lateral_at(lat_t, lat_d, q, t):
     """Lateral offset (m, left of the reference line) and its rate (m/s) of vehicle
     ``q`` at ``t``: held at its knots, moving between two knots along a quintic (the
@@ -172,7 +167,7 @@ def lateral_at(lat_t, lat_d, q, t):
     return lat_d[q, k] + step * shape, step * slope
 
 
-@_inline
+@inline
 def radar_frame(cl, lo, hi, s0, x, mount_x, mount_y):
     """Where a radar ``mount_x`` ahead of and ``mount_y`` left of the front bumper's
     centre of a host at station ``x`` is (m) and where it points (unit vector), on a
@@ -181,7 +176,7 @@ def radar_frame(cl, lo, hi, s0, x, mount_x, mount_y):
     return hx + mount_x * tx - mount_y * ty, hy + mount_x * ty + mount_y * tx, tx, ty
 
 
-@_inline
+@inline
 def seen_from(cl, lo, hi, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q, v_q, dd_q):
     """Range (m), range rate (m/s) and position ahead and left of the radar (m) of a
     point at station ``s_q`` and offset ``d_q`` moving at ``v_q`` along (stations per
@@ -217,7 +212,7 @@ def seen_from(cl, lo, hi, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q, 
     return rng, (px * vx + py * vy) / rng, dx, dy, qtx, qty, qk
 
 
-@_inline
+@inline
 def lane_offset(tx, ty, qtx, qty, qk, d_q, ex, ey):
     """Lateral offset (m, left positive) from the reference line (the host's lane
     centre) of a report ``ex`` ahead and ``ey`` left (in the frame of a radar pointing
@@ -231,7 +226,7 @@ def lane_offset(tx, ty, qtx, qty, qk, d_q, ex, ey):
     return path_offset(wx * qtx + wy * qty, d_q - wx * qty + wy * qtx, qk)
 
 
-@_inline
+@inline
 def path_offset(x, y, kappa):
     """Lateral offset (m, left positive) of a point ``x`` ahead and ``y`` left of the
     host from its predicted path, the circle of curvature ``kappa`` (1/m) tangent to

@@ -27,7 +27,7 @@ from collections import namedtuple
 import numba as nb
 import numpy as np
 
-from .._numeric import NoAlias, prange_only
+from .._numeric import NoAlias, inline, jit, kernel, prange_only
 from ..control import _kernels as C
 from ..control import _target as T
 from ..scenario._kernels import (
@@ -59,9 +59,6 @@ from ..scenario._road import (
 )
 from ..vehicle import _lower as L
 from ..vehicle import _plant as P
-
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-_inline = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 # recorded channels, in order
 CHANNELS = (
@@ -133,7 +130,7 @@ def sense_rows(rows: int) -> np.ndarray:
     return W
 
 
-@_inline
+@inline
 def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd,
            geo, W, knot, offset, appeared, buf_r, buf_v, track):  # fmt: skip
     """Step ``i`` at time ``t``: the vehicle ahead of rows ``lo:hi`` and what their
@@ -260,7 +257,7 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
         W[W_RATE, j] = buf_v[j, seen]
 
 
-@_inline
+@inline
 def _act(i, lo, hi, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv, maps,
          coast, every, rec):  # fmt: skip
     """Record step ``i`` of rows ``lo:hi`` (every ``every`` steps), then run their lower
@@ -390,8 +387,7 @@ def _chunk(ch, S, I, Q, O, Cl, A, R, Gs, Kcs, fbs, ib, bb, cc_meta, cc_cmax, fc_
 # values spill; the loop's body held some 200 such calls (measured: 7.6 % of the run in
 # the counting alone, 21-24 % faster without). Hence the work arrays come from the
 # caller (:func:`loop_scratch`); the fuzzy engine keeps its runtime (it asks for it)
-chunk = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False,
-                pipeline_class=NoAlias)(_chunk)  # fmt: skip
+chunk = jit(_nrt=False, pipeline_class=NoAlias)(_chunk)  # fmt: skip
 
 
 def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_meta, fc_cmax,
@@ -408,11 +404,10 @@ def _closed_loop(S, I, Q, O, Cl, A, R, G, Kc, fb, ib, bb, cc_meta, cc_cmax, fc_m
 
 
 # the chunks on the threads (one fork for the whole run, not one per step)
-closed_loop = nb.njit(cache=True, nogil=True, error_model="numpy", parallel=prange_only(),
-                      _nrt=False)(_closed_loop)  # fmt: skip
+closed_loop = jit(parallel=prange_only(), _nrt=False)(_closed_loop)  # fmt: skip
 
 
-@_fn
+@kernel
 def sense_step(i, t, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, ahead, Rd, geo,
                W, knot, offset, appeared, buf_r, buf_v, track):  # fmt: skip
     """One control step's sensing for the whole batch (:func:`_sense`), for a loop
@@ -421,7 +416,7 @@ def sense_step(i, t, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, first, a
            ahead, Rd, geo, W, knot, offset, appeared, buf_r, buf_v, track)  # fmt: skip
 
 
-@_fn
+@kernel
 def act_step(i, S, I, Q, O, Cl, W, U, a_des, road_x, road_g, mu, sub, dt, pv, lv, maps, coast,
              every, rec):  # fmt: skip
     """One control step's record, lower controller and plant for the whole batch

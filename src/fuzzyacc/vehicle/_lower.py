@@ -14,8 +14,7 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
-
+from .._numeric import inline, kernel
 from ._plant import (
     GEAR_FREEWHEEL,
     I_GEAR,
@@ -55,18 +54,13 @@ from ._plant import (
     torque_ratio,
 )
 
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
-# the step is inlined into its callers at numba level: a call would count a reference to
-# each of the plant's tables (a tuple of arrays) on every step
-_step = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-
 # controller state columns
 C_INTEG, C_BRAKING, C_N = range(3)
 # controller settings
 L_BAND, L_KI, L_ILIM, L_KP, L_N = range(5)
 
 
-@_step
+@inline
 def lower_step(
     b,
     a_des,
@@ -144,7 +138,7 @@ def lower_step(
     return min(max(throttle, 0.0), 1.0), 0.0
 
 
-@_step
+@inline
 def brake_pressure(b, f_brake, S, grade, mu_scale, pv):
     """The pressure (MPa) whose brake force on the road is ``f_brake`` (N): the brakes'
     gains, up to the first axle's adhesion limit (its load with the last step's load
@@ -168,7 +162,7 @@ def brake_pressure(b, f_brake, S, grade, mu_scale, pv):
     return min(p_first + extra, max(p_front, p_rear))
 
 
-@_fn
+@kernel
 def coast_torque(wt, pv, eng_x, eng_map, tc_sr, tc_cap, tc_tr):
     """Turbine torque (N m) of the open converter once the engine has settled with the
     throttle closed (idle governor active): the engine speed where engine torque equals

@@ -14,12 +14,7 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
-
-from .._numeric import flushed
-
-_jit = nb.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-_fn = nb.njit(cache=True, nogil=True, error_model="numpy")
+from .._numeric import flushed, inline
 
 # float state columns
 S_V, S_X, S_WE, S_SHIFT_T, S_SINCE_SHIFT, S_P, S_A, S_TH, S_KAPPA, S_LOCK, S_N = range(11)
@@ -110,7 +105,7 @@ LOCK_SLIP = 2.0  # rad/s: the lock-up clutch's friction is smoothed over this sl
 SLIP_LAG = 0.05  # s: the tyre's slip builds up with a lag (relaxation length over speed)
 
 
-@_jit
+@inline
 def segment(x, xs):
     """Where ``x`` lies in a short sorted table ``xs``: the knot ``k`` starting its
     segment, the offset ``x - xs[k]``, and whether it lies inside; beyond the ends the
@@ -126,7 +121,7 @@ def segment(x, xs):
     return k - 1, x - xs[k - 1], True
 
 
-@_jit
+@inline
 def interp_both(x, xs, table):
     """Value and slope of the linear interpolation in a short sorted table, held flat
     (slope 0) beyond its ends: one search for both. ``table`` holds the values at
@@ -137,13 +132,13 @@ def interp_both(x, xs, table):
     return table[0, k] + slope * offset, slope
 
 
-@_jit
+@inline
 def interp(x, xs, table):
     """Linear interpolation in a short sorted table, held flat beyond its ends."""
     return interp_both(x, xs, table)[0]
 
 
-@_jit
+@inline
 def interp_uniform(x, xs, table):
     """Linear interpolation in a table on a uniform grid ``xs``, held flat beyond its
     ends: the knot is found by a division, not a search, so the table may be long."""
@@ -156,7 +151,7 @@ def interp_uniform(x, xs, table):
     return table[0, k] + table[1, k] * (x - xs[k])
 
 
-@_jit
+@inline
 def engine_curves(we, eng_x, eng_map):
     """Full-load and closed-throttle torque (N m) at engine speed ``we`` (rad/s), each
     with its slope d/d(we): one search for both, the curves tabulated on the union of
@@ -167,7 +162,7 @@ def engine_curves(we, eng_x, eng_map):
     return eng_map[0, k] + dfull * offset, dfull, eng_map[2, k] + dclosed * offset, dclosed
 
 
-@_jit
+@inline
 def engine_torque_and_slope(we, throttle, eng_x, eng_map):
     """Engine torque (N m) at speed ``we`` (rad/s), closed-throttle and full-load blend,
     and its slope d/d(we)."""
@@ -175,13 +170,13 @@ def engine_torque_and_slope(we, throttle, eng_x, eng_map):
     return closed + throttle * (full - closed), dclosed + throttle * (dfull - dclosed)
 
 
-@_jit
+@inline
 def engine_torque(we, throttle, eng_x, eng_map):
     """Engine torque (N m) at speed ``we`` (rad/s): closed-throttle and full-load blend."""
     return engine_torque_and_slope(we, throttle, eng_x, eng_map)[0]
 
 
-@_jit
+@inline
 def lag_gain(dt, pv, slot, tau):
     """1 - exp(-dt/tau), the exact step of a first-order lag; kept in ``pv[slot]`` for the
     step ``pv[P_DT]`` it was computed for."""
@@ -190,7 +185,7 @@ def lag_gain(dt, pv, slot, tau):
     return 1.0 - math.exp(-dt / tau)
 
 
-@_jit
+@inline
 def converter(we, wt, tc_sr, tc_cap, tc_tr):
     """Pump and turbine torque and d(pump torque)/d(we) of the open converter (tables with
     slopes, :func:`interp_both`).
@@ -214,7 +209,7 @@ def converter(we, wt, tc_sr, tc_cap, tc_tr):
     return tp, tp, -dcap * wt * wt * wt / (w * w)  # d/dwe of -cap(2 - wt/we)*wt^2
 
 
-@_jit
+@inline
 def torque_ratio(sr, tc_sr, tc_tr):
     """The open converter's torque ratio at speed ratio ``sr``: 1 from the coupling
     point on, where it passes the torque as it is (as :func:`converter`)."""
@@ -223,7 +218,7 @@ def torque_ratio(sr, tc_sr, tc_tr):
     return interp(sr, tc_sr, tc_tr)
 
 
-@_jit
+@inline
 def schedule_speed(table, g, throttle, sch_thr):
     """Shift speed (m/s, the output shaft's as road speed) of row ``g`` of a shift table
     at this throttle."""
@@ -239,7 +234,7 @@ def schedule_speed(table, g, throttle, sch_thr):
     return table[g, k - 1] + t * (table[g, k] - table[g, k - 1])
 
 
-@_jit
+@inline
 def _shift_logic(b, S, I, pv, throttle, dt, sch_thr, sch_up, sch_down, g_ratio):
     """Start, advance and finish gear shifts.
 
@@ -294,19 +289,19 @@ def _shift_logic(b, S, I, pv, throttle, dt, sch_thr, sch_up, sch_down, g_ratio):
     return 1.0, g_ratio[g - 1] * pv[P_FD]
 
 
-@_jit
+@inline
 def smooth_sign(x):
     """A cheap odd ramp from -1 to 1 (x / sqrt(1 + x^2)), standing in for sign(x)."""
     return x / math.sqrt(1.0 + x * x)
 
 
-@_jit
+@inline
 def drag_torque(wt, pv):
     """Drag (N m) of the gearbox's pump and spinning parts at input speed wt (rad/s)."""
     return (pv[P_DRAG0] + pv[P_DRAG1] * wt) * smooth_sign(wt)
 
 
-@_jit
+@inline
 def road_loads(v, grade, pv):
     """Rolling, aerodynamic and grade resistance (N) at speed v (m/s) on a grade, and the
     cosine of the grade angle."""
@@ -317,7 +312,7 @@ def road_loads(v, grade, pv):
     return f_roll, f_aero, weight * grade * cos_t, cos_t
 
 
-@_jit
+@inline
 def driveline_mass(gear, locked, pv, g_ratio, g_inertia):
     """Effective mass (kg): body, four wheels and the rotating driveline reflected."""
     k = g_ratio[gear - 1] * pv[P_FD] * pv[P_INV_R]
@@ -325,7 +320,7 @@ def driveline_mass(gear, locked, pv, g_ratio, g_inertia):
     return pv[P_WHEELS_MASS] + rotating * k * k
 
 
-@_jit
+@inline
 def plant_step(
     b,
     S,

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numba as nb
 import numpy as np
 
-from .._numeric import NoAlias, prange_only
+from .._numeric import NoAlias, jit, prange_only
 from ..units import RPM, kmh_to_ms, ms_to_kmh
 from . import _lower as L
 from . import _plant as K
@@ -458,14 +458,13 @@ def _pack(p: VehicleParams):
 # without numba's runtime: these only step arrays they are given, and with it every
 # array handed to the inlined plant is reference counted at each table lookup (see
 # :mod:`fuzzyacc.sim._loop`)
-_njit = nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False)
 # cars per chunk of a parallel run (:func:`_run_kernel`): enough for consecutive steps
 # to be of different cars, few enough for a chunk's states to stay in cache, and
 # chunks enough for the threads to share out
 CARS_PER_CHUNK = 64
 
 
-@_njit
+@jit(_nrt=False)
 def _step_batch(
     S,
     I,
@@ -496,7 +495,7 @@ def _step_batch(
         )
 
 
-@_njit
+@jit(_nrt=False)
 def _command_batch(
     a_des,
     C,
@@ -529,7 +528,7 @@ def _command_batch(
         )
 
 
-@nb.njit(cache=True, nogil=True, error_model="numpy", _nrt=False, pipeline_class=NoAlias)
+@jit(_nrt=False, pipeline_class=NoAlias)
 def _run_chunk(ch, S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, dt, every,
                pv, lv, maps, coast, width, rec):  # fmt: skip
     """Cars ``ch * width`` to ``(ch + 1) * width`` over the whole run, each step over all
@@ -551,7 +550,7 @@ def _run_chunk(ch, S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, close
                 _record(rec[b, (k + 1) // every - 1], S, I, O, b, th, pc, a_des[b, k])
 
 
-@nb.njit(cache=True, nogil=True, error_model="numpy", parallel=prange_only(), _nrt=False)
+@jit(parallel=prange_only(), _nrt=False)
 def _run_kernel(S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, dt, every, pv,
                 lv, maps, coast, width, rec):  # fmt: skip
     """The cars in chunks of ``width`` (:func:`_run_chunk`), the chunks on the threads."""
@@ -561,7 +560,7 @@ def _run_kernel(S, I, Q, O, C, throttle, brake, a_des, grade, adhesion, closed, 
                    every, pv, lv, maps, coast, width, rec)  # fmt: skip
 
 
-@_njit
+@jit(_nrt=False)
 def _record(row, S, I, O, b, throttle_cmd, brake_cmd, a_des):
     row[0] = S[b, K.S_V]
     row[1] = S[b, K.S_X]
