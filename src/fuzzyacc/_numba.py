@@ -119,6 +119,9 @@ def _fallback() -> Path:
 
 
 _ROOT = Path(__file__).parent.resolve()
+# numba's older releases name these with a leading underscore
+_PROVIDED = getattr(caching, "UserProvidedCacheLocator", None) or caching._UserProvidedCacheLocator
+_IMPL = getattr(caching, "CacheImpl", None) or caching._CacheImpl
 _FOLDER: str | None = None  # where this process caches the package's kernels
 
 
@@ -127,7 +130,7 @@ def cache_folder() -> str:
     return _FOLDER or str(_cache_dir())
 
 
-class KernelCacheLocator(caching.UserProvidedCacheLocator):
+class KernelCacheLocator(_PROVIDED):
     """numba's locator of a cache folder given by the user, for the package's own
     source files only and pointing at :func:`cache_folder`; for any other file it
     declines, and numba's own locators follow."""
@@ -142,7 +145,7 @@ class KernelCacheLocator(caching.UserProvidedCacheLocator):
         if _ROOT not in Path(py_file).resolve().parents:
             return None
         # the source-file locators' check (the file exists, the folder is writable)
-        return super(caching.UserProvidedCacheLocator, cls).from_function(py_func, py_file)
+        return super(_PROVIDED, cls).from_function(py_func, py_file)
 
 
 def configure() -> None:
@@ -156,7 +159,7 @@ def configure() -> None:
     except OSError:  # no home cache: never a folder others can write
         target = _fallback()
     _FOLDER = str(target)
-    locators = caching.CacheImpl._locator_classes
+    locators = _IMPL._locator_classes
     if KernelCacheLocator not in locators:
         locators.insert(0, KernelCacheLocator)
 

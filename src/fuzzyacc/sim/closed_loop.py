@@ -51,6 +51,8 @@ def _held(rows) -> np.ndarray:
     """Knot lists of unequal length as one array, each row padded by holding its last
     knot (a profile held after its end)."""
     lengths = np.fromiter(map(len, rows), dtype=np.int64, count=len(rows))
+    if lengths.min() < 1:
+        raise ValueError("a knot list holds at least one knot")
     flat = np.fromiter(chain.from_iterable(rows), dtype=float, count=int(lengths.sum()))
     starts = np.cumsum(lengths) - lengths
     last = np.minimum(np.arange(lengths.max()), lengths[:, None] - 1)  # held after the end
