@@ -1,6 +1,7 @@
 """Leaving the CC's engine out where the FC is in charge whatever the CC's gains: the
 bound it rests on, and the same runs to the bit with and without it."""
 
+import copy
 from types import SimpleNamespace
 
 import numpy as np
@@ -47,7 +48,9 @@ def test_gain_range_unknown_off_the_grid_path():
 
 
 def _off_grid(engine):
-    plan = SimpleNamespace(args={**engine.plan.args, "g_on": np.array([0])})
+    plan = copy.copy(engine.plan)  # the same plan, its grid path off
+    plan.args = {**engine.plan.args, "g_on": np.array([0])}
+    assert not plan.on_grid and engine.plan.on_grid
     return SimpleNamespace(plan=plan, outputs=engine.outputs)
 
 

@@ -37,7 +37,7 @@ def test_grade_acts_where_the_car_is():
 def test_deceleration_never_beyond_adhesion():
     """|m a| <= mu m g + rolling + aerodynamic resistance: the tyres give no more."""
     car = Vehicle()
-    pv = car._pv(0.004)
+    pv = car.step_parameters(0.004)
     road = load_vehicle().road
     s = _follow(adhesion=0.3, lead_speeds=[22.2, 22.2, 0.0], lead_times=[0, 15, 18.7])
     run = simulate([s], profile="iso15622")

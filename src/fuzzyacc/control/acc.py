@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..fuzzy._plan import pack_pair
 from . import _kernels as K
 from .fuzzy_pid import FuzzyPID
 from .safe_distance import SafeDistance
@@ -73,7 +72,7 @@ class ACC:
         n = settings.gain_table
         tables = (self.cc.table(n), self.fc.table(n)) if n and scheduled else (_NO_TABLE, _NO_TABLE)
         cc, fc = self.cc.engine.plan, self.fc.engine.plan
-        fb, ib, bb, cc_meta, fc_meta = pack_pair(cc, fc)
+        fb, ib, bb, cc_meta, fc_meta = cc.packed_with(fc)
         self.plans = (fb, ib, bb, cc_meta, cc.cmax, fc_meta, fc.cmax, *tables)
         # one call from Python per step for the whole batch, in which every argument
         # counts (about 0.1 µs an array to unbox): the fixed ones gathered once

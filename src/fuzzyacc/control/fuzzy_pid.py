@@ -86,13 +86,11 @@ def _gain_range(row, engine, fixed: bool):
     fires); otherwise -inf and +inf (the step then never leaves an engine out)."""
     k0, sc = row[K.KC_K0 : K.KC_K0 + 3], row[K.KC_SC : K.KC_SC + 3]
     kmin, kmax = row[K.KC_KMIN : K.KC_KMIN + 3], row[K.KC_KMAX : K.KC_KMAX + 3]
-    args = engine.plan.args
+    grid = engine.plan.grid_ends()
     if fixed:
         ends = np.zeros((1, 3))
-    elif args["g_on"][0] == 1 and len(engine.outputs) == 3:
-        peaks, last = args["q_peaks"], args["q_n"] - 1
-        # outer peaks and the default; NaN (no default) spoils the range: none known
-        ends = np.vstack([peaks[:3, 0], peaks[np.arange(3), last], args["defaults"]])
+    elif grid is not None and len(engine.outputs) == 3:
+        ends = grid  # outer peaks and the default; NaN (no default) spoils the range
     else:
         ends = np.full((1, 3), np.nan)
     if not np.isfinite(ends).all():

@@ -71,18 +71,6 @@ def pack(args: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return (*bufs, layout)
 
 
-def pack_pair(first: Plan, second: Plan):
-    """``(floats, integers, flags, layout_first, layout_second)``: two plans in shared
-    buffers, each with its own layout (fewer arrays to hand over from Python)."""
-    f1, i1, b1, m1 = first.packed
-    f2, i2, b2, m2 = second.packed
-    m2 = m2.copy()
-    shift = {"f": f1.size, "i": i1.size, "b": b1.size}
-    for k, (_, kind) in enumerate(FIELDS):
-        m2[k, 0] += shift[kind[0]]
-    return np.concatenate([f1, f2]), np.concatenate([i1, i2]), np.concatenate([b1, b2]), m1, m2
-
-
 class Plan:
     """The engine as arrays; ``run(x)`` evaluates a batch ``(B, n_inputs)``. ``packed``
     holds them for the kernels (:func:`pack`)."""
@@ -92,6 +80,33 @@ class Plan:
         self.n_out = n_out
         self.cmax = cmax
         self.packed = pack(args)
+
+    def packed_with(self, other: Plan):
+        """``(floats, integers, flags, layout, other's layout)``: this plan and
+        ``other`` in shared buffers, each with its own layout (fewer arrays to hand over
+        from Python)."""
+        f1, i1, b1, m1 = self.packed
+        f2, i2, b2, m2 = other.packed
+        m2 = m2.copy()
+        shift = {"f": f1.size, "i": i1.size, "b": b1.size}
+        for k, (_, kind) in enumerate(FIELDS):
+            m2[k, 0] += shift[kind[0]]
+        floats, ints, flags = (np.concatenate(p) for p in ((f1, f2), (i1, i2), (b1, b2)))
+        return floats, ints, flags, m1, m2
+
+    @property
+    def on_grid(self) -> bool:
+        """Whether the engine runs on its grid path (:func:`_grid`)."""
+        return bool(self.args["g_on"][0] == 1)
+
+    def grid_ends(self) -> np.ndarray | None:
+        """On the grid path, the values each output can reach at its ends (3, n_out):
+        its first and last terms' peaks and its default (NaN for none); else None."""
+        if not self.on_grid:
+            return None
+        peaks, last = self.args["q_peaks"], self.args["q_n"] - 1
+        n = self.n_out
+        return np.vstack([peaks[:n, 0], peaks[np.arange(n), last[:n]], self.args["defaults"]])
 
     def run(self, x: np.ndarray) -> tuple[np.ndarray, int]:
         """Outputs (defaults applied) and the number of rows with a non-finite input."""
@@ -241,7 +256,7 @@ def build_plan(engine: Engine, grid: bool = True) -> Plan | None:
             if o.aggregation not in (None, "UnboundedSum", "Maximum"):
                 return None
             geos.append(None)
-        elif o.resolution is not None or not engine._exact_ok(o):
+        elif o.resolution is not None or not engine.exact_ok(o):
             return None
         else:
             geos.append(engine._geometry[o.name])

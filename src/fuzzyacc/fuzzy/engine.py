@@ -121,7 +121,7 @@ class Engine:
     def is_exact(self, output: str) -> bool:
         """Whether ``output`` is defuzzified exactly (no sampling of its universe)."""
         out = self._output(output)
-        return out.is_weighted or (out.resolution is None and self._exact_ok(out))
+        return out.is_weighted or (out.resolution is None and self.exact_ok(out))
 
     def _output(self, name: str) -> OutputVariable:
         for o in self.outputs:
@@ -304,7 +304,9 @@ class Engine:
     def _input(self, name: str) -> InputVariable:
         return next(v for v in self.inputs if v.name == name)
 
-    def _exact_ok(self, out: OutputVariable) -> bool:
+    def exact_ok(self, out: OutputVariable) -> bool:
+        """Whether ``out`` is defuzzified exactly (its clipped shapes' geometry known,
+        and one implication and an aggregation the exact path covers)."""
         impls = {
             b.implication
             for b in self.blocks
@@ -323,7 +325,7 @@ class Engine:
             return np.full(batch, np.nan)
         if out.is_weighted:
             return _weighted(out, acts, xin, batch)
-        if out.resolution is None and self._exact_ok(out):
+        if out.resolution is None and self.exact_ok(out):
             names = list(out.terms)
             levels = np.column_stack([np.broadcast_to(a.degree, (batch,)) for a in acts])
             index = np.array([names.index(a.term) for a in acts])

@@ -21,13 +21,13 @@ class Lead:
     gap0: np.ndarray  # (B,)
     t_in: np.ndarray  # (B,)
     t_out: np.ndarray  # (B,)
-    _travelled: np.ndarray = field(init=False, repr=False)  # (B, K) distance at each knot
+    travelled: np.ndarray = field(init=False, repr=False)  # (B, K) distance at each knot
 
     def __post_init__(self):
         self.times = np.ascontiguousarray(self.times, dtype=float)
         self.speeds = np.ascontiguousarray(self.speeds, dtype=float)
         seg = 0.5 * (self.speeds[:, 1:] + self.speeds[:, :-1]) * np.diff(self.times, axis=1)
-        self._travelled = np.concatenate(
+        self.travelled = np.concatenate(
             [np.zeros((len(self.times), 1)), np.cumsum(seg, axis=1)], axis=1
         )
 
@@ -35,7 +35,7 @@ class Lead:
         """Distance travelled since t = 0 (m) and speed (m/s) at ``t``, for every row:
         exact for the piecewise-linear profile."""
         dist, speed = np.empty(len(self.times)), np.empty(len(self.times))
-        lead_batch(self.times, self.speeds, self._travelled, float(t), dist, speed)
+        lead_batch(self.times, self.speeds, self.travelled, float(t), dist, speed)
         return dist, speed
 
     def speed(self, t: float) -> np.ndarray:

@@ -298,10 +298,10 @@ def run_compiled(bt: Batch):
     # results are the same to the bit)
     with numba.parallel_chunksize(1):
         closed_loop(s.S, s.I, s.Q, s.O, s.C, *loop_arrays(bt.controllers),
-                    lead.times, lead.speeds, lead._travelled, lead.gap0, lead.t_in, lead.t_out,
+                    lead.times, lead.speeds, lead.travelled, lead.gap0, lead.t_in, lead.t_out,
                     bt.first, bt.ahead, bt.rd, bt.geometry, *bt.road, bt.n, bt.control_dt,
-                    bt.sub, bt.dt, car._pv(bt.dt), car.lv, car.maps, car.coast, bt.every, bounds,
-                    loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
+                    bt.sub, bt.dt, car.step_parameters(bt.dt), car.lv, car.maps, car.coast,
+                    bt.every, bounds, loop_scratch(bounds, bt.first, bt.nbuf), bt.rec)  # fmt: skip
     return bt.t(), bt.rec
 
 

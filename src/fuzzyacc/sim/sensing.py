@@ -46,7 +46,7 @@ class Sensing:
         """Control step ``i``: ``(radar_range, range_rate, speed, acceleration)``, (B,)
         each (m, m/s, m/s, m/s²; range -1 where the radar sees nothing)."""
         bt, lead, W = self.bt, self.bt.lead, self.W
-        sense_step(i, i * bt.control_dt, bt.state.S, lead.times, lead.speeds, lead._travelled,
+        sense_step(i, i * bt.control_dt, bt.state.S, lead.times, lead.speeds, lead.travelled,
                    lead.gap0, lead.t_in, lead.t_out, bt.first, bt.ahead, bt.rd, bt.geometry, W,
                    *self._carry)  # fmt: skip
         return W[W_RNG], W[W_RATE], W[W_V], W[W_A]

@@ -51,7 +51,7 @@ def run_stepped(
     U = np.zeros((U_N, b))
     extra = {k: np.full(bt.rec.shape[:2], np.nan) for k in getattr(controller, "channels", ())}
     s, car = bt.state, bt.car
-    pv = car._pv(bt.dt)
+    pv = car.step_parameters(bt.dt)
     spent = 0.0
     warm = copy.deepcopy(controller)  # compiled on first use: a copy takes that step
     for i in range(bt.n):

@@ -153,8 +153,9 @@ class Vehicle:
     def n_gears(self) -> int:
         return len(self.params.transmission.ratios)
 
-    def _pv(self, dt: float) -> np.ndarray:
-        """Parameters with the exact lag gains of step ``dt`` precomputed."""
+    def step_parameters(self, dt: float) -> np.ndarray:
+        """The packed parameters the kernels step with at plant step ``dt`` (s): the
+        exact lag gains of that step precomputed."""
         pv = self.pv.copy()
         pv[K.P_DT] = dt
         pv[K.P_GAIN_B] = 1.0 - np.exp(-dt / pv[K.P_TAU_B])
@@ -258,7 +259,8 @@ class Vehicle:
             np.broadcast_to(np.asarray(a, dtype=float), (b,))
             for a in (throttle, brake_pressure, grade, adhesion)
         ]
-        _step_batch(state.S, state.I, state.Q, state.O, *args, dt, self._pv(dt), self.maps)
+        pv = self.step_parameters(dt)
+        _step_batch(state.S, state.I, state.Q, state.O, *args, dt, pv, self.maps)
         return state
 
     def command(self, state: VehicleState, a_des, dt: float = DEFAULT_DT, grade=0.0,
@@ -269,8 +271,9 @@ class Vehicle:
         a, g, mu = (np.broadcast_to(np.asarray(x, dtype=float), (b,))
                     for x in (a_des, grade, adhesion))  # fmt: skip
         th, pb = np.empty(b), np.empty(b)
-        _command_batch(a, state.C, state.S, state.I, dt, self.lv, self._pv(dt), self.maps,
-                       self.coast, g, mu, th, pb)  # fmt: skip
+        pv = self.step_parameters(dt)
+        _command_batch(a, state.C, state.S, state.I, dt, self.lv, pv, self.maps, self.coast, g, mu,
+                       th, pb)  # fmt: skip
         return th, pb
 
     # -- whole runs -------------------------------------------------------------------
@@ -330,7 +333,7 @@ class Vehicle:
             closed,
             dt,
             every,
-            self._pv(dt),
+            self.step_parameters(dt),
             self.lv,
             self.maps,
             self.coast,
