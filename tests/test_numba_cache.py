@@ -61,7 +61,8 @@ def test_the_package_kernels_are_covered():
     assert {"fuzzy/_kernels.py", "control/_kernels.py", "sim/_loop.py", "vehicle/_plant.py",
             "vehicle/_lower.py", "scenario/_kernels.py", "units.py"} <= names  # fmt: skip
     assert not {"cli.py", "runner.py", "report/html.py", "metrics/suite.py", "control/acc.py",
-                "sim/closed_loop.py", "fuzzy/engine.py", "scenario/lead.py"} & names  # fmt: skip
+                "sim/closed_loop.py", "fuzzy/engine.py", "scenario/lead.py",
+                "_numba.py"} & names  # fmt: skip
 
 
 def test_a_process_says_once_that_it_compiles():

@@ -27,9 +27,11 @@ from pathlib import Path
 from numba.core import caching, event
 
 _RELATIVE = re.compile(r"^\s*from (\.+)([\w.]*) import (.+)$", re.M)
-#: a module that compiles kernels: numba's decorators, called as ``nb.njit``/``numba.jit``
-#: or imported by name, or the package's own (:mod:`._numeric`'s ``jit``, ``kernel``,
-#: ``inline``)
+#: a module that compiles kernels: it calls numba's decorators through the module (as
+#: ``numba`` or ``nb``, then ``njit``, ``jit`` and their kin) or imports them by name, or
+#: imports the package's own (:mod:`._numeric`'s ``jit``, ``kernel``, ``inline``). This
+#: module's text matches none of these: it compiles nothing, and editing it keeps the
+#: kernels' cache
 _KERNEL = re.compile(
     r"\b(?:nb|numba)\.(?:njit|jit|vectorize|guvectorize|cfunc|stencil)\b"
     r"|^\s*from numba import .*\b(?:njit|jit|vectorize|cfunc)\b"
