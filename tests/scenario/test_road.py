@@ -237,6 +237,49 @@ def test_the_lane_path_holds_where_the_circle_does_not():
     assert abs(_offset(rng * math.cos(az), rng * math.sin(az), 1 / 250.0)) > 2.5
 
 
+@nb.njit
+def _sight(cl, s0, kmax, x, s_q, d_q, mount_x, mount_y, max_range):
+    """Whether :func:`out_of_sight` culls the point, and the range and distance ahead
+    the lookup gives it."""
+    n = cl.shape[0]
+    rx, ry, tx, ty = K.radar_frame(cl, 0, n, s0, x, mount_x, mount_y)
+    rng, _, dx, _, _, _, _ = K.seen_from(cl, 0, n, s0, x, 0.0, mount_x, mount_y, rx, ry, tx,
+                                         ty, s_q, d_q, 0.0, 0.0)  # fmt: skip
+    reach = abs(d_q) + math.sqrt(mount_x * mount_x + mount_y * mount_y)
+    return K.out_of_sight(kmax, x, s_q, reach, max_range), rng, dx
+
+
+@pytest.mark.parametrize("least_radius", [10.0, 60.0, 400.0])
+def test_a_point_culled_without_a_lookup_is_out_of_range_or_behind(least_radius):
+    """The bound that spares the radar a centreline lookup never culls a point the
+    lookup would place in range and ahead, on random winding roads down to a 10 m
+    radius; on gentle roads it culls most points far along them and just behind."""
+    rng = np.random.default_rng(5)
+    culled = far = 0
+    for _ in range(40):
+        curves, start = [], 0.0
+        for _ in range(6):
+            start += rng.uniform(0.0, 80.0)
+            c = Curve(start, rng.uniform(5.0, 150.0), rng.uniform(least_radius, 4 * least_radius),
+                      rng.choice([0.0, rng.uniform(1.0, 60.0)]), bool(rng.integers(2)))  # fmt: skip
+            curves.append(c)
+            start += c.length + 2 * c.transition
+        xs, ks = curvature_knots(curves)
+        s0, cl = centreline(xs, ks)
+        kmax = max(abs(k) for k in ks)
+        for _ in range(200):
+            x = rng.uniform(-50.0, xs[-1] + 50.0)
+            s_q = x + rng.uniform(-250.0, 400.0)
+            d_q, mx, my = rng.uniform(-7.0, 7.0), rng.uniform(-1.0, 3.0), rng.uniform(-1.0, 1.0)
+            out, r, dx = _sight(cl, s0, kmax, x, s_q, d_q, mx, my, 150.0)
+            assert not out or r > 150.0 or dx < 0.0, (least_radius, x, s_q, d_q, mx, my)
+            culled += out
+            far += s_q - x > 200.0 or -150.0 < s_q - x < -20.0
+    if least_radius >= 400.0:
+        assert culled > 0.9 * far
+    assert culled > 0
+
+
 def test_on_a_straight_road_the_radar_reads_the_gap_exactly():
     empty = np.zeros((0, 5))
     assert _seen(empty, 0.0, 100.0, 25.0, 137.3, 0.0, 20.0, 0.0) == (137.3 - 100.0, -5.0, 0.0)

@@ -213,6 +213,32 @@ def seen_from(cl, lo, hi, s0, x, v, mount_x, mount_y, rx, ry, tx, ty, s_q, d_q, 
 
 
 @inline
+def out_of_sight(kmax, x, s_q, reach, max_range):
+    """Whether a point at station ``s_q``, at most ``reach`` (m) from the reference line
+    there plus from the host's radar to the line at its station ``x``, is certainly
+    beyond a radar's range ``max_range`` (m) or behind it, on a road whose curvature is
+    at most ``kmax`` (1/m): without a centreline lookup, for the vehicles a radar cannot
+    see (:func:`seen_from` then need not run; its result would be out of view).
+
+    Between stations ``L`` apart whose heading turns by at most ``a = kmax L`` (at most
+    a half turn), the line's chord is at least that of the arc of curvature ``kmax``
+    (Schur's comparison theorem), ``2 sin(a / 2) / kmax >= L (1 - a**2 / 24)``, and a
+    point behind lies at least ``sin(a) / kmax >= L (1 - a**2 / 6)`` behind the radar
+    along its heading. The reach is widened by the centreline lookup's own error: its
+    heading, linear between samples, is off by at most ``kmax SAMPLE_M / 2`` (rad), and
+    its positions by micrometres (a metre allowed)."""
+    span = abs(s_q - x)
+    a = kmax * span
+    if a > math.pi:  # the road may turn back towards the radar
+        return False
+    off = 0.5 * kmax * SAMPLE_M  # the lookup's heading error (rad)
+    reach = reach * (1.0 + 2.0 * off) + off * span + 1.0
+    if span * (1.0 - a * a / 24.0) > max_range + reach:
+        return True
+    return s_q < x and span * (1.0 - a * a / 6.0) > reach
+
+
+@inline
 def lane_offset(tx, ty, qtx, qty, qk, d_q, ex, ey):
     """Lateral offset (m, left positive) from the reference line (the host's lane
     centre) of a report ``ex`` ahead and ``ey`` left (in the frame of a radar pointing

@@ -53,6 +53,7 @@ from ..scenario._road import (
     cos_sin,
     lane_offset,
     lateral_at,
+    out_of_sight,
     path_offset,
     radar_frame,
     seen_from,
@@ -96,12 +97,13 @@ NO_CONTACT, CONTACT, FROZEN = 0.0, 1.0, 2.0
 #: (:func:`.closed_loop.geometry_of` builds it): lateral knots of each vehicle
 #: (``lat_t`` s, ``lat_d`` m, quintic between), its width and length (``size``, m);
 #: the road's curvature knots (``curv_s`` m, ``curv_k`` 1/m); its centreline samples
-#: (``cl``, rows ``cl_first[b]:cl_first[b + 1]`` from station ``cl_s0[b]``); the curve
+#: (``cl``, rows ``cl_first[b]:cl_first[b + 1]`` from station ``cl_s0[b]``) and its
+#: largest curvature (``cl_kmax``, 1/m: :func:`..scenario._road.out_of_sight`); the curve
 #: speed parameters (``cv``, :data:`..control._target.CV_N` columns) and the tables
 #: the curve speed reads per knot (``bend_allow``, ``bend_least``:
 #: :func:`..control._target.bend_tables`)
 Geometry = namedtuple(
-    "Geometry", "lat_t lat_d size curv_s curv_k cl cl_first cl_s0 cv bend_allow bend_least"
+    "Geometry", "lat_t lat_d size curv_s curv_k cl cl_first cl_s0 cl_kmax cv bend_allow bend_least"
 )
 # the upper controller's status for the record (``U``)
 U_DSAFE, U_FOLLOW, U_HOLD, U_N = range(4)
@@ -161,8 +163,10 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
             clo, chi, s0 = geo.cl_first[b], geo.cl_first[b + 1], geo.cl_s0[b]
             mx, my = Rd[b, RD_MOUNT_X], Rd[b, RD_MOUNT_Y]
             rx, ry, tx, ty = x, my, 1.0, 0.0
+            mount = 0.0
             if chi > clo:  # a curved road: where the radar is, once for all vehicles
                 rx, ry, tx, ty = radar_frame(geo.cl, clo, chi, s0, x, mx, my)
+                mount = math.sqrt(mx * mx + my * my)
             azimuth_noise, path = Rd[b, RD_AZIMUTH_NOISE], Rd[b, RD_PATH]
             paired = -1  # the pair of normal numbers drawn last, and its two numbers
             n0 = n1 = 0.0
@@ -187,6 +191,11 @@ def _sense(i, t, lo, hi, S, veh_t, veh_v, veh_d, veh_gap0, veh_in, veh_out, firs
                     W[W_LEAD_ID, j] = q - first[b]
                 if overlaps and g <= 0.0:  # touching the bumper
                     r, rr, dx, dy, qtx, qty, qk = 0.0, vl - v, 0.0, 0.0, 1.0, 0.0, 0.0
+                elif chi > clo and out_of_sight(
+                    geo.cl_kmax[b], x, station, abs(d_q) + mount, Rd[b, RD_RANGE]
+                ):  # far along the bends or behind: no lookup
+                    track[1, k] = 0.0
+                    continue
                 else:
                     r, rr, dx, dy, qtx, qty, qk = seen_from(
                         geo.cl, clo, chi, s0, x, v, mx, my, rx, ry, tx, ty, station, d_q, vl, dd_q

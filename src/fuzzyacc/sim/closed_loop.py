@@ -129,6 +129,7 @@ def geometry_of(scenarios, set_speed) -> Geometry:
         lines,
         line_first,
         s0,
+        np.array([max(abs(k) for k in s.curvature) for s in scenarios], dtype=float),
         cv,
         *T.bend_tables(cv, curv_s, curv_k),
     )
