@@ -11,12 +11,16 @@
   roads of three lanes with four vehicles each, the lead and three in the lanes beside,
   the radar seeing all four with azimuth noise and its tracker choosing the target
   (``batch10000_lanes_vehicle_s_per_s``; ``lanes_over_straight`` its ratio to the
-  straight-road figure: what the radar and target selection cost, at least 0.75 the
-  goal), and on the same roads with a bend every 400 m (radii 400-1500 m: the road's
-  geometry and the curve speed on top; ``batch10000_bends_vehicle_s_per_s``,
-  ``bends_over_straight``). The radar draws no range or range-rate noise in either, as
-  in the straight-road batch (that noise is measured in docs/performance.md). The five
-  take turns, round by round.
+  straight-road figure: what the radar and target selection cost); on the same roads
+  with a bend every 400 m (radii 400-1500 m) and the lead alone, the radar as on the
+  straight road (``batch10000_bend_road_vehicle_s_per_s``; ``bend_road_over_straight``:
+  what the road's geometry and the curve speed cost); and on those roads with the four
+  vehicles (``batch10000_bends_vehicle_s_per_s``, ``bends_over_straight``;
+  ``bends_over_bend_road``: what the radar and target selection cost on bends). The
+  goal: the radar and target selection cost at most a quarter, ``lanes_over_straight``
+  and ``bends_over_bend_road`` at least 0.75. The radar draws no range or range-rate
+  noise in any, as in the straight-road batch (that noise is measured in
+  docs/performance.md). The six take turns, round by round.
 
 Run as ``.venv/bin/python bench/closed_loop.py``; the last line is one JSON object.
 """
@@ -63,10 +67,11 @@ def random_follow(n: int, seed: int = 0) -> list[Scenario]:
     return out
 
 
-def on_lanes(scenarios, bends: bool = True, seed: int = 1) -> list[Scenario]:
+def on_lanes(scenarios, bends: bool = True, seed: int = 1, others: bool = True) -> list[Scenario]:
     """``scenarios`` on a road of three lanes (the host in the middle), with ``bends`` a
-    bend every 400 m, left and right in turn, radii 400-1500 m, and three more vehicles
-    in the lanes beside at 20-120 m, holding 10-30 m/s; radar noise in azimuth."""
+    bend every 400 m, left and right in turn, radii 400-1500 m, and with ``others`` three
+    more vehicles in the lanes beside at 20-120 m, holding 10-30 m/s, and radar noise in
+    azimuth (without, the lead alone and the radar as on the straight road)."""
     rng = np.random.default_rng(seed)
     radar = Radar(azimuth_noise=math.radians(0.3))
     out = []
@@ -74,12 +79,24 @@ def on_lanes(scenarios, bends: bool = True, seed: int = 1) -> list[Scenario]:
         curves = [Curve(150.0 + 400.0 * k, 200.0, float(rng.uniform(400, 1500)), 50.0, k % 2 == 0)
                   for k in range(8)]  # fmt: skip
         xs, ks = curvature_knots(curves if bends else [])
-        others = [OtherVehicle([0.0], [float(rng.uniform(10, 30))], float(rng.uniform(20, 120)),
+        beside = [OtherVehicle([0.0], [float(rng.uniform(10, 30))], float(rng.uniform(20, 120)),
                                lateral_d=(side * 3.5,), name=f"beside-{k}")
                   for k, side in enumerate((1.0, -1.0, 1.0))]  # fmt: skip
+        if not others:
+            out.append(dataclasses.replace(s, lanes=Lanes(3, 3.5, 2), curvature_x=xs,
+                                           curvature=ks))  # fmt: skip
+            continue
         out.append(dataclasses.replace(s, lanes=Lanes(3, 3.5, 2), curvature_x=xs, curvature=ks,
-                                       others=others, radar=radar))  # fmt: skip
+                                       others=beside, radar=radar))  # fmt: skip
     return out
+
+
+def _goal(ratio: float) -> str:
+    return f"goal >= {GOAL_LANES}: {'met' if ratio >= GOAL_LANES else 'missed'}"
+
+
+def _rate(result: dict, key: str) -> str:
+    return f"{result[f'batch10000_{key}_vehicle_s_per_s']:10.4g} vehicle-s/s"
 
 
 def main() -> None:
@@ -89,6 +106,7 @@ def main() -> None:
     scenarios = random_follow(BATCH)
     lanes = on_lanes(scenarios, bends=False)
     bends = on_lanes(scenarios)
+    bend_road = on_lanes(scenarios, others=False)
     every = 50  # one sample a second
     tables = shipped_settings().model_copy(update={"gain_table": TABLE_POINTS})
     variants = {
@@ -97,6 +115,7 @@ def main() -> None:
         "pid": lambda n: run_arrays(scenarios[:n], every=every, controller="pid"),
         "lanes": lambda n: run_arrays(lanes[:n], every=every),
         "bends": lambda n: run_arrays(bends[:n], every=every),
+        "bend_road": lambda n: run_arrays(bend_road[:n], every=every),
     }
     for run in variants.values():
         run(200)  # compile / load, build the tables
@@ -112,6 +131,9 @@ def main() -> None:
         "lanes_over_straight": batch / best["lanes"],
         "batch10000_bends_vehicle_s_per_s": BATCH * DURATION / best["bends"],
         "bends_over_straight": batch / best["bends"],
+        "batch10000_bend_road_vehicle_s_per_s": BATCH * DURATION / best["bend_road"],
+        "bend_road_over_straight": batch / best["bend_road"],
+        "bends_over_bend_road": best["bend_road"] / best["bends"],
         "threads": numba.get_num_threads(),
     }
     print(f"{numba.get_num_threads()} threads; control 50 Hz, plant 250 Hz, exact centroids")
@@ -128,13 +150,21 @@ def main() -> None:
         f"{result['batch10000_gain_table_vehicle_s_per_s']:10.4g} vehicle-s/s"
     )
     print(f"same batch, fixed PID:    {result['batch10000_pid_vehicle_s_per_s']:10.4g} vehicle-s/s")
-    for key, what in (("lanes", "three lanes, 4 vehicles"), ("bends", "the same with bends")):
-        ratio = result[f"{key}_over_straight"]
-        print(
-            f"{what}: {result[f'batch10000_{key}_vehicle_s_per_s']:10.4g} vehicle-s/s  "
-            f"({ratio:.2f} of the straight road's; goal >= {GOAL_LANES}: "
-            f"{'met' if ratio >= GOAL_LANES else 'missed'})"
-        )
+    lanes_ratio, bends_ratio = result["lanes_over_straight"], result["bends_over_bend_road"]
+    print(
+        f"three lanes, 4 vehicles: {_rate(result, 'lanes')}  ({lanes_ratio:.2f} of the straight "
+        f"road's: the radar and target selection; {_goal(lanes_ratio)})"
+    )
+    print(
+        f"bends, the lead alone:   {_rate(result, 'bend_road')}  "
+        f"({result['bend_road_over_straight']:.2f} of the straight road's: the road's geometry)"
+    )
+    print(
+        f"bends, 4 vehicles:       {_rate(result, 'bends')}  "
+        f"({result['bends_over_straight']:.2f} of the straight road's; {bends_ratio:.2f} of "
+        f"the lead alone's on bends: the radar and "
+        f"target selection; {_goal(bends_ratio)})"
+    )
     print(json.dumps(result))
 
 
