@@ -6,7 +6,8 @@ channel byte for byte:
 
 - the paper's four tests with the fuzzy PID and the fixed PID, both saturation
   profiles (compiled loop);
-- the standard suite (``run_suite``, compiled loop);
+- the standard suite, and the ``targets`` and ``ncap-ccr`` suites (roads with lanes and
+  bends, the radar's tracker) (``run_suite``, compiled loop);
 - 300 random scenarios of ``examples/sweep-lead-brake.yaml`` (one batch, the sweep's
   own draws, radar noise included);
 - the peers (``sumo-acc``, ``idm``, ``mpc``) and the fuzzy PID in the loop stepped
@@ -53,7 +54,8 @@ def runs():
     for profile in ("paper", "iso15622"):
         for key, controller in (("fuzzy", "fuzzy-pid"), ("pid", "pid")):
             yield f"paper/{profile}/{key}", simulate(paper, profile=profile, controller=controller)
-    yield "suite/standard", run_suite([s for s, _ in resolve("standard")])[0]
+    for suite in ("standard", "targets", "ncap-ccr"):
+        yield f"suite/{suite}", run_suite([s for s, _ in resolve(suite)])[0]
     with tempfile.TemporaryDirectory() as tmp:  # the example sweep, 300 samples
         text = (HERE.parent / "examples" / "sweep-lead-brake.yaml").read_text()
         (Path(tmp) / "sweep.yaml").write_text(text.replace("samples: 200", "samples: 300"))
