@@ -142,7 +142,7 @@ class Grade(_Knots):
 
 
 #: how far along the road bends may reach (m): the centreline is sampled every
-#: ``SAMPLE_M`` (4 m) up to the last bend's end
+#: :data:`.road.SAMPLE_M` up to the last bend's end
 MAX_BENDS_M = 100_000.0
 
 

@@ -117,9 +117,10 @@ def geometry_of(scenarios, set_speed) -> Geometry:
         cv[b, T.CV_SET_SPEED], cv[b, T.CV_LATERAL], cv[b, T.CV_DECEL] = (
             set_speed[b], c.lateral_accel, c.decel)  # fmt: skip
         cv[b, T.CV_LEAD], cv[b, T.CV_WIDTH] = c.lead_time, s.host_width
-        cv[b, T.CV_CURVED] = float(any(k != 0.0 for k in s.curvature))
     curv_s = _held([s.curvature_x for s in scenarios])
     curv_k = _held([s.curvature for s in scenarios])
+    kmax = np.abs(curv_k).max(axis=1)  # the largest curvature: a road without is straight
+    cv[:, T.CV_CURVED] = kmax > 0.0
     return Geometry(
         _held([o.lateral_t for o in cars]),
         _held([o.lateral_d for o in cars]),
@@ -129,7 +130,7 @@ def geometry_of(scenarios, set_speed) -> Geometry:
         lines,
         line_first,
         s0,
-        np.array([max(abs(k) for k in s.curvature) for s in scenarios], dtype=float),
+        kmax,
         cv,
         *T.bend_tables(cv, curv_s, curv_k),
     )
